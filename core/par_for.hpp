@@ -1,0 +1,64 @@
+// The one place that decides the parallel policy of grid kernels.
+//
+// par_for(label, range, f) calls f(i, j, k) for every index of a Range3 on
+// the default execution space; a range of extent 1 in z (2D scenes) runs as a
+// rank-2 MDRange so that 2D scenes pay no z work. Iteration is x fastest to
+// match the LayoutLeft fields. Labels follow "area::kernel".
+#pragma once
+
+#include <string>
+
+#include "core/range.hpp"
+
+namespace drum {
+
+using Policy2 = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<2, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>;
+using Policy3 = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>;
+
+template <class F>
+void par_for(const std::string& label, const Range3& r, const F& f) {
+  if (r.empty()) return;
+  if (r.extent(2) == 1) {
+    const int k0 = r.lo[2];
+    Kokkos::parallel_for(
+        label, Policy2({r.lo[0], r.lo[1]}, {r.hi[0], r.hi[1]}),
+        KOKKOS_LAMBDA(const int i, const int j) { f(i, j, k0); });
+  } else {
+    Kokkos::parallel_for(label, Policy3({r.lo[0], r.lo[1], r.lo[2]}, {r.hi[0], r.hi[1], r.hi[2]}), f);
+  }
+}
+
+// Reduction over a Range3: f(i, j, k, acc) accumulates into acc; the reducer
+// decides how partial results combine (Kokkos::Sum, Max, Min, ...).
+template <class F, class Reducer>
+void par_reduce(const std::string& label, const Range3& r, const F& f, const Reducer& reducer) {
+  if (r.empty()) {
+    // Kokkos leaves the result untouched for an empty range: set the identity.
+    typename Reducer::value_type v;
+    reducer.init(v);
+    reducer.reference() = v;
+    return;
+  }
+  if (r.extent(2) == 1) {
+    const int k0 = r.lo[2];
+    Kokkos::parallel_reduce(
+        label, Policy2({r.lo[0], r.lo[1]}, {r.hi[0], r.hi[1]}),
+        KOKKOS_LAMBDA(const int i, const int j, typename Reducer::value_type& acc) { f(i, j, k0, acc); },
+        reducer);
+  } else {
+    Kokkos::parallel_reduce(label, Policy3({r.lo[0], r.lo[1], r.lo[2]}, {r.hi[0], r.hi[1], r.hi[2]}), f,
+                            reducer);
+  }
+}
+
+// Convenience: sum of f(i, j, k) over a range.
+template <class F>
+Real par_sum(const std::string& label, const Range3& r, const F& f) {
+  Real s = 0;
+  par_reduce(
+      label, r, KOKKOS_LAMBDA(const int i, const int j, const int k, Real& acc) { acc += f(i, j, k); },
+      Kokkos::Sum<Real>(s));
+  return s;
+}
+
+}  // namespace drum

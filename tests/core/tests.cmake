@@ -1,0 +1,1 @@
+drum_catch_test(unit_grid "[grid]" unit 1)
