@@ -1,0 +1,27 @@
+// The registry of `drum_kokkos converge` cases. A case lives in its own file
+// core/converge/case_<name>.cpp defining make_<name>_case(); add one line to
+// the list below for it (static registration would be dropped by the linker
+// from a static library, so the list is explicit).
+#include "core/converge/converge.hpp"
+
+namespace drum {
+
+// Declarations of the case factories (defined in case_<name>.cpp).
+// ConvergeCase make_poisson_mms_case();
+
+const std::vector<ConvergeCase>& converge_cases() {
+  static const std::vector<ConvergeCase> cases = [] {
+    std::vector<ConvergeCase> v;
+    // v.push_back(make_poisson_mms_case());
+    return v;
+  }();
+  return cases;
+}
+
+const ConvergeCase* find_converge_case(const std::string& name) {
+  for (const auto& c : converge_cases())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+}  // namespace drum
