@@ -1,0 +1,78 @@
+// Residual and operator application of the viscous system (viscous_point.hpp).
+#include "core/par_for.hpp"
+#include "kernels/viscous/viscous_ops.hpp"
+
+namespace drum::viscous {
+
+namespace {
+FaceAccess access(const FaceField& x) {
+  FaceAccess a;
+  for (int f = 0; f < 3; ++f) a.comp[f] = x.comp[f];
+  return a;
+}
+}  // namespace
+
+void residual(const Grid& g, const ViscousCoef& c, const FaceField& x, const FaceField& b, const FaceField& r) {
+  const FaceAccess xa = access(x);
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField bf = b[f], rf = r[f];
+    const IntField act = c.act[f];
+    par_for("viscous::residual", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      rf(i, j, k) = act(i, j, k) ? bf(i, j, k) - apply_row(c, xa, f, i, j, k) : Real(0);
+    });
+  }
+}
+
+void apply(const Grid& g, const ViscousCoef& c, const FaceField& x, const FaceField& y) {
+  const FaceAccess xa = access(x);
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField yf = y[f];
+    par_for("viscous::apply", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      yf(i, j, k) = apply_row(c, xa, f, i, j, k);
+    });
+  }
+}
+
+void compute_inv_diag(const Grid& g, const ViscousCoef& c) {
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField d = c.inv_diag[f];
+    const IntField act = c.act[f];
+    par_for("viscous::inv_diag", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      if (!act(i, j, k)) { d(i, j, k) = 0; return; }
+      const UnitAccess e{f, i, j, k};
+      const Real a = apply_row(c, e, f, i, j, k);
+      d(i, j, k) = a > 0 ? Real(1) / a : Real(0);
+    });
+  }
+}
+
+void compute_edge_viscosity(const Grid& g, const ViscousCoef& c) {
+  const int e_lo = g.dim == 3 ? 0 : 2;
+  for (int e = e_lo; e < 3; ++e) {
+    const ScalarField ee = c.eta_e[e];
+    Range3 r;
+    for (int a = 0; a < 3; ++a) {
+      const bool across = a != e && a < g.dim;
+      r.lo[a] = across ? 1 : 0;
+      r.hi[a] = across ? g.extent(a) : g.extent(a);
+    }
+    Kokkos::deep_copy(ee, Real(0));
+    par_for("viscous::edge_viscosity", r, KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      ee(i, j, k) = edge_viscosity(c, e, i, j, k);
+    });
+  }
+}
+
+void smooth_colour(const Grid& g, const ViscousCoef& c, const FaceField& x, const FaceField& b, int f, int colour) {
+  const FaceAccess xa = access(x);
+  const ScalarField xf = x[f], bf = b[f], d = c.inv_diag[f];
+  const IntField act = c.act[f];
+  const int o0 = g.offset[0] - g.ng[0], o1 = g.offset[1] - g.ng[1], o2 = g.offset[2] - g.ng[2];
+  par_for("viscous::smooth_colour", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+    if (((i + o0 + j + o1 + k + o2) & 1) != colour || !act(i, j, k)) return;
+    const Real r = bf(i, j, k) - apply_row(c, xa, f, i, j, k);
+    xf(i, j, k) += r * d(i, j, k);
+  });
+}
+
+}  // namespace drum::viscous

@@ -1,0 +1,142 @@
+// Grid transfers of the viscous multigrid (viscous_ops.hpp): face-centred
+// full weighting and its transpose, and the coarse coefficients. Indices go
+// through global indices, so a block's ghost faces map like its interior.
+#include "core/par_for.hpp"
+#include "kernels/viscous/viscous_ops.hpp"
+
+namespace drum::viscous {
+
+namespace {
+
+KOKKOS_INLINE_FUNCTION int floor_half(int x) { return x >= 0 ? x / 2 : -((1 - x) / 2); }
+
+// Taps of the prolongation of fine storage index i along axis a for a face
+// of family f: up to two coarse storage indices and their weights.
+struct Taps {
+  int idx[2];
+  Real w[2];
+  int n;
+};
+
+KOKKOS_INLINE_FUNCTION Taps prolong_taps(const Grid& fg, const Grid& cg, int a, int f, int i) {
+  Taps t;
+  const int gi = fg.offset[a] + i - fg.ng[a];
+  const int gI = floor_half(gi);
+  const int I = gI - cg.offset[a] + cg.ng[a];
+  const bool even = (gi - 2 * gI) == 0;
+  if (a == f) {
+    if (even) { t.n = 1; t.idx[0] = I; t.w[0] = 1; }
+    else { t.n = 2; t.idx[0] = I; t.idx[1] = I + 1; t.w[0] = t.w[1] = Real(0.5); }
+  } else {
+    t.n = 2; t.idx[0] = I; t.w[0] = Real(0.75);
+    t.idx[1] = even ? I - 1 : I + 1; t.w[1] = Real(0.25);
+  }
+  return t;
+}
+
+}  // namespace
+
+void prolong_add(const Transfer& t, const FaceField& x_coarse, const ViscousCoef& fine, const FaceField& x_fine) {
+  const Grid fg = t.fine, cg = t.coarse;
+  for (int f = 0; f < fg.dim; ++f) {
+    const ScalarField xc = x_coarse[f], xf = x_fine[f];
+    const IntField act = fine.act[f];
+    par_for("viscous::prolong_add", fg.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      if (!act(i, j, k)) return;
+      const Taps ti = prolong_taps(fg, cg, 0, f, i), tj = prolong_taps(fg, cg, 1, f, j);
+      Taps tk;
+      if (fg.dim == 3) tk = prolong_taps(fg, cg, 2, f, k);
+      else { tk.n = 1; tk.idx[0] = k; tk.w[0] = 1; }
+      Real s = 0;
+      for (int c = 0; c < tk.n; ++c)
+        for (int b = 0; b < tj.n; ++b)
+          for (int a = 0; a < ti.n; ++a)
+            s += ti.w[a] * tj.w[b] * tk.w[c] * xc(ti.idx[a], tj.idx[b], tk.idx[c]);
+      xf(i, j, k) += s;
+    });
+  }
+}
+
+void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceField& r, const ViscousCoef& coarse,
+                       const FaceField& b) {
+  const Grid fg = t.fine, cg = t.coarse;
+  const int dim = fg.dim;
+  const Real norm = dim == 3 ? Real(0.125) : Real(0.25);
+  for (int f = 0; f < dim; ++f) {
+    const ScalarField rf = r[f], bc = b[f];
+    const IntField act = coarse.act[f], act_f = fine.act[f];
+    par_for("viscous::restrict_residual", cg.faces(f), KOKKOS_LAMBDA(const int I, const int J, const int K) {
+      if (!act(I, J, K)) { bc(I, J, K) = 0; return; }
+      const int C[3] = {I, J, K};
+      int base[3], lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        base[a] = a < dim ? 2 * (C[a] - cg.ng[a]) + fg.ng[a] : C[a];
+        lo[a] = a >= dim ? 0 : -1;
+        hi[a] = a >= dim ? 0 : (a == f ? 1 : 2);
+      }
+      Real s = 0;
+      for (int c = lo[2]; c <= hi[2]; ++c)
+        for (int bb = lo[1]; bb <= hi[1]; ++bb)
+          for (int a = lo[0]; a <= hi[0]; ++a) {
+            const int o[3] = {a, bb, c};
+            Real w = 1;
+            for (int d = 0; d < dim; ++d) {
+              if (d == f) w *= o[d] == 0 ? Real(1) : Real(0.5);
+              else w *= (o[d] == 0 || o[d] == 1) ? Real(0.75) : Real(0.25);
+            }
+            const int i = base[0] + a, j = base[1] + bb, k = base[2] + c;
+            if (act_f(i, j, k)) s += w * rf(i, j, k);
+          }
+      bc(I, J, K) = norm * s;
+    });
+  }
+}
+
+void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const ViscousCoef& coarse) {
+  const Grid fg = t.fine, cg = t.coarse;
+  const int dim = fg.dim;
+  for (int f = 0; f < dim; ++f) {
+    const ScalarField rf = fine.rho_f[f], rc = coarse.rho_f[f];
+    const IntField act_f = fine.act[f];
+    par_for("viscous::coarsen_rho", cg.faces(f), KOKKOS_LAMBDA(const int I, const int J, const int K) {
+      const int C[3] = {I, J, K};
+      int base[3], nt[3];
+      for (int a = 0; a < 3; ++a) {
+        base[a] = a < dim ? 2 * (C[a] - cg.ng[a]) + fg.ng[a] : C[a];
+        nt[a] = (a < dim && a != f) ? 2 : 1;
+      }
+      Real s_act = 0, s_all = 0;
+      int n_act = 0, n_all = 0;
+      for (int c = 0; c < nt[2]; ++c)
+        for (int b = 0; b < nt[1]; ++b)
+          for (int a = 0; a < nt[0]; ++a) {
+            const Real v = rf(base[0] + a, base[1] + b, base[2] + c);
+            s_all += v; ++n_all;
+            if (act_f(base[0] + a, base[1] + b, base[2] + c)) { s_act += v; ++n_act; }
+          }
+      rc(I, J, K) = n_act > 0 ? s_act / n_act : s_all / n_all;
+    });
+  }
+  const ScalarField ef = fine.eta_c, ec = coarse.eta_c;
+  const IntField open_f = fine.open_c;
+  par_for("viscous::coarsen_eta", cg.cells(), KOKKOS_LAMBDA(const int I, const int J, const int K) {
+    const int C[3] = {I, J, K};
+    int base[3], nt[3];
+    for (int a = 0; a < 3; ++a) {
+      base[a] = a < dim ? 2 * (C[a] - cg.ng[a]) + fg.ng[a] : C[a];
+      nt[a] = a < dim ? 2 : 1;
+    }
+    Real s_open = 0, s_all = 0;
+    int n_open = 0, n_all = 0;
+    for (int c = 0; c < nt[2]; ++c)
+      for (int b = 0; b < nt[1]; ++b)
+        for (int a = 0; a < nt[0]; ++a) {
+          const Real v = ef(base[0] + a, base[1] + b, base[2] + c);
+          s_all += v; ++n_all;
+          if (open_f(base[0] + a, base[1] + b, base[2] + c)) { s_open += v; ++n_open; }
+        }
+    ec(I, J, K) = n_open > 0 ? s_open / n_open : s_all / n_all;
+  });
+}
+
+}  // namespace drum::viscous

@@ -1,0 +1,50 @@
+// Launches of the implicit viscous solve on one block of one level (no MPI:
+// the hierarchy in core/viscous/ exchanges halos between calls).
+//
+//   compute_edge_viscosity  eta_e = harmonic mean of the open cells (viscous_point.hpp)
+//   compute_inv_diag        1 / diag(A), from A applied to unit vectors
+//   residual                r = b - A x on the block's faces
+//   smooth_colour           Gauss-Seidel on one family and one colour,
+//                           colour = (gi + gj + gk) mod 2 in GLOBAL indices:
+//                           faces of one family and colour never share a
+//                           stencil, so any rank count updates the same
+//                           faces in the same order (identical results)
+//   restrict_residual       b_C = (1/2^dim) P^T r_f (full weighting, the
+//                           transpose of prolong_add)
+//   prolong_add             x_f += P x_C: along the face's own axis the
+//                           coincident fine face copies and the middle one
+//                           averages, along the other axes 3/4, 1/4 weights
+//   coarsen_coefficients    rho_F = mean of the coincident fine faces, eta_C
+//                           = mean of the open children (volume average)
+#pragma once
+
+#include "core/fields.hpp"
+#include "kernels/viscous/viscous_point.hpp"
+
+namespace drum::viscous {
+
+// Fine/coarse pair: factor 2 along every axis < dim.
+struct Transfer {
+  Grid fine, coarse;
+};
+
+void compute_edge_viscosity(const Grid& g, const ViscousCoef& c);
+void compute_inv_diag(const Grid& g, const ViscousCoef& c);
+void residual(const Grid& g, const ViscousCoef& c, const FaceField& x, const FaceField& b, const FaceField& r);
+// y = A x (inactive faces: y = x).
+void apply(const Grid& g, const ViscousCoef& c, const FaceField& x, const FaceField& y);
+void smooth_colour(const Grid& g, const ViscousCoef& c, const FaceField& x, const FaceField& b, int f, int colour);
+
+void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceField& r, const ViscousCoef& coarse,
+                       const FaceField& b);
+void prolong_add(const Transfer& t, const FaceField& x_coarse, const ViscousCoef& fine, const FaceField& x_fine);
+void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const ViscousCoef& coarse);
+
+// Vector kernels; sums run over the OWNED faces (cells() range per family,
+// each shared face counted once) and are local partial sums.
+Real dot(const Grid& g, const FaceField& a, const FaceField& b);
+void set_zero(const Grid& g, const FaceField& x);
+// y = a x + b y over all stored faces.
+void axpby(const Grid& g, Real a, const FaceField& x, Real b, const FaceField& y);
+
+}  // namespace drum::viscous
