@@ -9,6 +9,15 @@
 // conditions own them. Packing runs as Kokkos kernels on the default
 // execution space; MPI sees host mirrors of the pack buffers (no copy on
 // host backends).
+//
+// Blocks: along axis a the N global cells are split over dims[a] blocks as
+// evenly as possible, the first N % dims[a] blocks getting one more cell.
+// Halo order: x, then y, then z; the exchange of axis a spans the whole
+// storage (ghosts included) of the axes already exchanged and the owned
+// range of the others, so edge and corner ghosts come out right. A face
+// field of family f owns the faces [ng, ng + n] along f (the shared block
+// face is computed by both neighbours) and exchanges only the ghost faces
+// strictly outside them, matched by global face index.
 #pragma once
 
 #include <mpi.h>
@@ -48,13 +57,27 @@ class Decomposition {
   // field of family f (centring = f).
   void exchange(ScalarField field, int centring = -1) const;
   void exchange(FaceField& u) const;
+  // The same on a block grid of this decomposition other than local_grid()
+  // (e.g. a coarsened multigrid level: same blocks and neighbours, its own
+  // n, offset and ng). Needs block.n >= block.ng along every exchanged axis.
+  void exchange(ScalarField field, const Grid& block, int centring) const;
+
+  // The block grid of any rank of comm() (for gather/scatter and I/O).
+  Grid block_grid(int rank) const;
+  // Cells and first global index of block `coord` of `parts` along an axis
+  // of `n_global` cells (first blocks get the +1).
+  static int block_cells(int n_global, int parts, int coord);
+  static int block_offset(int n_global, int parts, int coord);
 
   // Global reductions over the communicator.
   Real sum(Real v) const;
   Real max(Real v) const;
   Real min(Real v) const;
   long sum(long v) const;
+  long max(long v) const;
+  long min(long v) const;
   void sum(Real* v, int count) const;  // in place, element-wise
+  void sum(long* v, int count) const;  // in place, element-wise
 
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;
@@ -62,6 +85,14 @@ class Decomposition {
   Int3 dims_{{1, 1, 1}}, coords_{{0, 0, 0}}, periodic_{{0, 0, 0}};
   int neighbour_[3][2];
   Grid global_, local_;
+
+  // Pack buffers reused across calls (grown on demand, never shrunk), so a
+  // time step allocates nothing: send to lower/upper, receive from
+  // lower/upper, and their host mirrors for MPI.
+  mutable View1<Real> buf_[4];
+  mutable View1<Real>::HostMirror buf_h_[4];
+  void reserve_buffers(long count) const;
+  void exchange_axis(const ScalarField& field, const Grid& block, int centring, int a) const;
 };
 
 }  // namespace drum

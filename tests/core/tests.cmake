@@ -1,1 +1,5 @@
 drum_catch_test(unit_grid "[grid]" unit 1)
+drum_catch_test(unit_decomposition "[decomposition]" unit 1)
+drum_catch_test(mpi_decomposition_np2 "[decomposition]" mpi 2)
+drum_catch_test(mpi_decomposition_np3 "[decomposition]" mpi 3)
+drum_catch_test(mpi_decomposition_np4 "[decomposition]" mpi 4)
