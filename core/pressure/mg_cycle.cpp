@@ -1,0 +1,204 @@
+// Multigrid cycles, coarsest-level solve and the flexible preconditioned CG
+// of the pressure solver (poisson_solver.hpp).
+//
+// Flexible CG (Notay 2000, FCG(1)): beta = -alpha (z_{k+1}, q_k) / (z_k, r_k),
+// which tolerates a preconditioner that is not exactly symmetric (the inner
+// coarsest CG). In the singular case every preconditioned residual is
+// projected orthogonal to the constants on active cells.
+#include <cmath>
+
+#include "core/par_for.hpp"
+#include "core/pressure/poisson_solver.hpp"
+
+namespace drum::pressure {
+
+void PoissonSolver::smooth(int l, int sweeps, bool forward) {
+  MgLevel& L = levels_[l];
+  for (int s = 0; s < sweeps; ++s)
+    for (int c = 0; c < 2; ++c) {
+      L.comm.exchange(L.g, L.x);
+      mg::smooth_red_black(L.g, L.A, L.x, L.b, forward ? c : 1 - c);
+    }
+}
+
+Real PoissonSolver::masked_mean(int l, const ScalarField& v) const {
+  const MgLevel& L = levels_[l];
+  Real s[2] = {mg::dot(L.g, v, L.mask), mg::dot(L.g, L.mask, L.mask)};
+  L.comm.sum(s, 2);
+  return s[1] > 0 ? s[0] / s[1] : Real(0);
+}
+
+// Jacobi-CG to 1e-10 on the (small) coarsest level: b -> x.
+void PoissonSolver::coarse_solve(int l) {
+  MgLevel& L = levels_[l];
+  const Grid& g = L.g;
+  if (singular_) mg::shift_masked(g, masked_mean(l, L.b), L.mask, L.b);
+  mg::set_zero(g, L.x);
+  Kokkos::deep_copy(L.r, L.b);
+  Real bb = L.comm.sum(mg::dot(g, L.b, L.b));
+  if (!(bb > 0)) return;
+  mg::diag_scale(g, L.A, L.r, cz_);
+  Kokkos::deep_copy(cp_, cz_);
+  Real rz = L.comm.sum(mg::dot(g, L.r, cz_));
+  const long max_it = 4 * g.global_cells() + 50;
+  for (long it = 0; it < max_it && rz > 0; ++it) {
+    L.comm.exchange(g, cp_);
+    const Real pq = L.comm.sum(mg::apply_dot(g, L.A, cp_, cq_));
+    if (!(pq > 0)) break;
+    const Real alpha = rz / pq;
+    const Real rr = L.comm.sum(mg::cg_update(g, alpha, cp_, cq_, L.x, L.r));
+    if (rr <= 1e-20 * bb) break;
+    mg::diag_scale(g, L.A, L.r, cz_);
+    const Real rz_new = L.comm.sum(mg::dot(g, L.r, cz_));
+    mg::cg_direction(g, cz_, 0, L.mask, rz_new / rz, cp_);
+    rz = rz_new;
+  }
+  if (singular_) mg::shift_masked(g, masked_mean(l, L.x), L.mask, L.x);
+}
+
+// One cycle on level l: improves x_l for A x_l = b_l (x_l may be nonzero).
+void PoissonSolver::cycle(int l, CycleType type) {
+  MgLevel& L = levels_[l];
+  if (!L.comm.member()) return;
+  if (l + 1 == int(levels_.size())) { coarse_solve(l); return; }
+  if (L.gather_next) {  // residual to rank 0, cycle there, correction back
+    L.comm.exchange(L.g, L.x);
+    poisson::compute_residual(L.g, L.A, L.x, L.b, L.r);
+    MgLevel& C = levels_[l + 1];
+    L.agg.gather(L.r, C.b, -1);
+    if (C.comm.member()) {
+      mg::set_zero(C.g, C.x);
+      cycle(l + 1, type);
+    }
+    L.agg.scatter(C.x, L.scatter_tmp);
+    mg::axpy(L.g, 1, L.scatter_tmp, L.x);
+    return;
+  }
+  MgLevel& C = levels_[l + 1];
+  const mg::Transfer t{L.g, C.g, L.ratio};
+  smooth(l, opt_.pre_smooth, true);
+  L.comm.exchange(L.g, L.x);
+  poisson::compute_residual(L.g, L.A, L.x, L.b, L.r);
+  mg::restrict_cells(t, L.r, C.b);
+  mg::set_zero(C.g, C.x);
+  if (type == CycleType::V) {
+    cycle(l + 1, CycleType::V);
+  } else if (type == CycleType::W) {
+    cycle(l + 1, CycleType::W);
+    cycle(l + 1, CycleType::W);
+  } else {
+    cycle(l + 1, CycleType::F);
+    cycle(l + 1, CycleType::V);
+  }
+  C.comm.exchange(C.g, C.x);
+  mg::prolong_add(t, C.x, C.mask, L.x, L.mask);
+  smooth(l, opt_.post_smooth, false);
+}
+
+void PoissonSolver::precondition(const ScalarField& r, const ScalarField& z) {
+  MgLevel& L = levels_[0];
+  L.b = r;
+  L.x = z;
+  mg::set_zero(L.g, z);
+  cycle(0, opt_.cycle);
+}
+
+// Flexible MG-CG on the finest level; x holds the guess, r = b - A x on entry.
+int PoissonSolver::solve_cg(const ScalarField& x, const ScalarField& r, Real bnorm) {
+  const MgLevel& L = levels_[0];
+  const Grid& g = L.g;
+  const Real m_sum = L.comm.sum(mg::dot(g, L.mask, L.mask));
+  Real rr = L.comm.sum(mg::dot(g, r, r));
+  auto project = [&](const ScalarField& z, const ScalarField& q, Real& zr, Real& zq) {
+    Real s[5];
+    mg::cg_sums(g, z, r, q, L.mask, s);
+    L.comm.sum(s, 5);
+    const Real shift = singular_ && m_sum > 0 ? s[2] / m_sum : Real(0);
+    zr = s[0] - shift * s[4];
+    zq = s[1] - shift * s[3];
+    return shift;
+  };
+  precondition(r, z_);
+  Real rz = 0, zq = 0;
+  Kokkos::deep_copy(p_, 0.0);
+  mg::cg_direction(g, z_, project(z_, q_, rz, zq), L.mask, 0, p_);
+  int it = 0;
+  while (it < opt_.max_iterations && std::sqrt(rr) > opt_.tol * bnorm) {
+    L.comm.exchange(g, p_);
+    const Real pq = L.comm.sum(mg::apply_dot(g, L.A, p_, q_));
+    if (!(pq > 0) || !(rz > 0)) break;
+    const Real alpha = rz / pq;
+    rr = L.comm.sum(mg::cg_update(g, alpha, p_, q_, x, r));
+    ++it;
+    if (std::sqrt(rr) <= opt_.tol * bnorm) break;
+    precondition(r, z_);
+    Real rz_new = 0;
+    const Real shift = project(z_, q_, rz_new, zq);
+    const Real beta = -alpha * zq / rz;
+    mg::cg_direction(g, z_, shift, L.mask, beta, p_);
+    rz = rz_new;
+  }
+  return it;
+}
+
+SolveStats PoissonSolver::solve(const ScalarField& rhs, const ScalarField& p) {
+  SolveStats st;
+  MgLevel& L = levels_[0];
+  const Grid& g = L.g;
+  const ScalarField b = b0_, m = L.mask, w = kappa_w_;
+  par_for("pressure::negate_rhs", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) = -rhs(i, j, k) * m(i, j, k); });
+  if (singular_ && weight_sum_ > 0) {  // compatible right-hand side
+    const Real mean = L.comm.sum(mg::dot(g, b, m)) / weight_sum_;
+    par_for("pressure::compatible_rhs", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) -= mean * w(i, j, k); });
+    st.compatibility = -mean;
+  }
+  const Real bnorm = std::sqrt(L.comm.sum(mg::dot(g, b, b)));
+  st.rhs_norm = bnorm;
+  par_for("pressure::mask_guess", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { p(i, j, k) *= m(i, j, k); });
+  if (!(bnorm > 0)) {
+    mg::set_zero(g, p);
+    st.converged = true;
+    return st;
+  }
+  L.comm.exchange(g, p);
+  Real rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+  st.initial_residual = std::sqrt(rr) / bnorm;
+  if (opt_.krylov) {
+    st.iterations = solve_cg(p, r0_, bnorm);
+  } else {
+    while (st.iterations < opt_.max_iterations && std::sqrt(rr) > opt_.tol * bnorm) {
+      precondition(r0_, z_);
+      mg::axpy(g, 1, z_, p);
+      L.comm.exchange(g, p);
+      rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+      ++st.iterations;
+    }
+  }
+  if (singular_) mg::shift_masked(g, masked_mean(0, p), m, p);
+  L.comm.exchange(g, p);
+  rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+  st.final_residual = std::sqrt(rr) / bnorm;
+  st.converged = st.final_residual <= opt_.tol * (1 + 1e-6);
+  return st;
+}
+
+Real PoissonSolver::residual_norm(const ScalarField& rhs, const ScalarField& p) {
+  MgLevel& L = levels_[0];
+  const ScalarField b = b0_, m = L.mask;
+  par_for("pressure::negate_rhs", L.g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) = -rhs(i, j, k) * m(i, j, k); });
+  L.comm.exchange(L.g, p);
+  return std::sqrt(L.comm.sum(poisson::compute_residual(L.g, L.A, p, b, r0_)));
+}
+
+void PoissonSolver::shift_to_zero_mean(const ScalarField& p, const ScalarField& w) const {
+  const MgLevel& L = levels_[0];
+  const ScalarField m = L.mask;
+  Real s[2] = {0, 0};
+  s[0] = par_sum("pressure::gauge_num", L.g.cells(),
+                 KOKKOS_LAMBDA(int i, int j, int k) { return w(i, j, k) * m(i, j, k) * p(i, j, k); });
+  s[1] = par_sum("pressure::gauge_den", L.g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { return w(i, j, k) * m(i, j, k); });
+  L.comm.sum(s, 2);
+  if (s[1] > 0) mg::shift_masked(L.g, s[0] / s[1], m, p);
+}
+
+}  // namespace drum::pressure

@@ -1,0 +1,200 @@
+// Hierarchy construction and coefficient updates of the pressure solver
+// (poisson_solver.hpp); the cycles and CG live in mg_cycle.cpp.
+#include "core/pressure/poisson_solver.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/fields.hpp"
+#include "core/par_for.hpp"
+
+namespace drum::pressure {
+
+BlockSplit split_blocks(MPI_Comm comm, const Grid& global, Int3 dims, const BoxBoundary& bc) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  if (dims[0] * dims[1] * dims[2] != size)
+    throw std::invalid_argument("split_blocks: dims do not multiply to the rank count");
+  Int3 c{{rank % dims[0], (rank / dims[0]) % dims[1], rank / (dims[0] * dims[1])}};
+  BlockSplit s;
+  s.local = global;
+  for (int a = 0; a < 3; ++a) {
+    const int n = global.n_global[a], p = dims[a], base = n / p, rem = n % p;
+    if (base < 1) throw std::invalid_argument("split_blocks: fewer cells than ranks along an axis");
+    s.local.offset[a] = c[a] * base + (c[a] < rem ? c[a] : rem);
+    s.local.n[a] = base + (c[a] < rem ? 1 : 0);
+    for (int side = 0; side < 2; ++side) {
+      Int3 o = c;
+      o[a] += side == 0 ? -1 : 1;
+      const bool wrap = bc.side[a][side] == BoundaryType::periodic;
+      if (o[a] < 0 || o[a] >= p) {
+        if (!wrap) { s.nb[a][side] = MPI_PROC_NULL; continue; }
+        o[a] = (o[a] + p) % p;
+      }
+      s.nb[a][side] = o[0] + dims[0] * (o[1] + dims[1] * o[2]);
+    }
+  }
+  return s;
+}
+
+namespace {
+
+void alloc_level(MgLevel& L) {
+  for (int f = 0; f < L.g.dim; ++f) L.A.c[f] = make_face_field(L.g, f, "mg::c");
+  L.A.dim = L.g.dim;
+  L.mask = make_cell_field(L.g, "mg::mask");
+  L.x = make_cell_field(L.g, "mg::x");
+  L.b = make_cell_field(L.g, "mg::b");
+  L.r = make_cell_field(L.g, "mg::r");
+}
+
+Grid coarse_grid(const Grid& f, Int3 r) {
+  Grid c = f;
+  for (int a = 0; a < 3; ++a) {
+    c.n[a] = f.n[a] / r[a];
+    c.offset[a] = f.offset[a] / r[a];
+    c.n_global[a] = f.n_global[a] / r[a];
+    c.ng[a] = a < f.dim ? 1 : 0;
+  }
+  c.h = 2 * f.h;
+  return c;
+}
+
+Grid root_grid(const Grid& f) {
+  Grid c = f;
+  c.n = f.n_global;
+  c.offset = {{0, 0, 0}};
+  for (int a = 0; a < 3; ++a) c.ng[a] = a < f.dim ? 1 : 0;
+  return c;
+}
+
+}  // namespace
+
+PoissonSolver::PoissonSolver(MPI_Comm comm, const Grid& local, const int nb[3][2], const PoissonMetric& metric,
+                             const BoxBoundary& bc, const MgOptions& opt)
+    : metric_(metric), bc_(bc), opt_(opt) {
+  for (int a = 0; a < local.dim; ++a)
+    if (local.ng[a] < 1) throw std::invalid_argument("PoissonSolver: the grid needs a ghost layer");
+  MPI_Comm_dup(comm, &comm_);
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < 2; ++s) nb_[a][s] = nb[a][s];
+  singular_ = !bc.any_dirichlet();
+  MgLevel L0;
+  L0.g = local;
+  L0.comm = LevelComm(comm_, nb_);
+  alloc_level(L0);
+  levels_.push_back(L0);
+  rho0_ = make_cell_field(local, "mg::rho");
+  kappa_w_ = make_cell_field(local, "mg::kappa_w");
+  b0_ = make_cell_field(local, "mg::b0");
+  r0_ = make_cell_field(local, "mg::r0");
+  x0_ = make_cell_field(local, "mg::x0");
+  p_ = make_cell_field(local, "mg::p");
+  q_ = make_cell_field(local, "mg::q");
+  z_ = make_cell_field(local, "mg::z");
+  if (metric_.has_cut_cells()) {  // own copy with a valid ghost layer (periodic sides)
+    ScalarField k = make_cell_field(local, "mg::kappa");
+    Kokkos::deep_copy(k, metric_.kappa);
+    levels_[0].comm.exchange(local, k);
+    metric_.kappa = k;
+  }
+  build_hierarchy();
+}
+
+PoissonSolver::~PoissonSolver() {
+  if (comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
+}
+
+void PoissonSolver::build_hierarchy() {
+  const int none[3][2] = {{MPI_PROC_NULL, MPI_PROC_NULL}, {MPI_PROC_NULL, MPI_PROC_NULL}, {MPI_PROC_NULL, MPI_PROC_NULL}};
+  for (;;) {
+    MgLevel& L = levels_.back();
+    if (!L.comm.member()) break;
+    const Grid g = L.g;
+    Int3 r{{1, 1, 1}};
+    bool coarsen = g.global_cells() > opt_.coarse_max_cells;
+    bool any = false;
+    for (int a = 0; a < g.dim; ++a)
+      if (g.n_global[a] >= 4 && g.n_global[a] % 2 == 0) { r[a] = 2; any = true; }
+    coarsen = coarsen && any;
+    bool local_ok = true;
+    for (int a = 0; a < 3; ++a) local_ok = local_ok && g.n[a] % r[a] == 0;
+    const bool distributed = L.comm.size() > 1;
+    if (distributed) local_ok = L.comm.min(local_ok ? 1 : 0) == 1;
+    if (!coarsen && !distributed) break;
+    MgLevel C;
+    if (distributed && (!coarsen || !local_ok)) {  // agglomerate this level on rank 0
+      const Grid root = root_grid(g);
+      const int self_nb[3][2] = {{bc_.side[0][0] == BoundaryType::periodic ? 0 : MPI_PROC_NULL,
+                                  bc_.side[0][1] == BoundaryType::periodic ? 0 : MPI_PROC_NULL},
+                                 {bc_.side[1][0] == BoundaryType::periodic ? 0 : MPI_PROC_NULL,
+                                  bc_.side[1][1] == BoundaryType::periodic ? 0 : MPI_PROC_NULL},
+                                 {bc_.side[2][0] == BoundaryType::periodic ? 0 : MPI_PROC_NULL,
+                                  bc_.side[2][1] == BoundaryType::periodic ? 0 : MPI_PROC_NULL}};
+      L.gather_next = true;
+      L.agg = Agglomeration(L.comm, g, root);
+      L.scatter_tmp = make_cell_field(g, "mg::scatter_tmp");
+      C.g = root;
+      const bool root_rank = L.comm.rank() == 0;
+      C.comm = root_rank ? LevelComm(MPI_COMM_SELF, self_nb) : LevelComm(MPI_COMM_NULL, none);
+      if (root_rank) alloc_level(C);
+    } else {
+      L.ratio = r;
+      C.g = coarse_grid(g, r);
+      C.comm = L.comm;
+      alloc_level(C);
+    }
+    levels_.push_back(C);
+  }
+  const MgLevel& last = levels_.back();
+  if (last.comm.member()) {
+    cp_ = make_cell_field(last.g, "mg::coarse_p");
+    cq_ = make_cell_field(last.g, "mg::coarse_q");
+    cz_ = make_cell_field(last.g, "mg::coarse_z");
+  }
+}
+
+void PoissonSolver::set_density(const ScalarField& rho) {
+  MgLevel& L = levels_[0];
+  Kokkos::deep_copy(rho0_, rho);
+  L.comm.exchange(L.g, rho0_);
+  poisson::face_coefficients(L.g, metric_, bc_, rho0_, opt_.harmonic_faces, L.A);
+  restrict_to_coarse_levels();
+}
+
+void PoissonSolver::set_beta(const ScalarField beta[3]) {
+  MgLevel& L = levels_[0];
+  poisson::face_coefficients_from_beta(L.g, metric_, bc_, beta, L.A);
+  restrict_to_coarse_levels();
+}
+
+void PoissonSolver::restrict_to_coarse_levels() {
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    MgLevel& L = levels_[l];
+    if (!L.comm.member()) break;
+    if (l > 0) {
+      MgLevel& F = levels_[l - 1];
+      if (F.gather_next) {
+        for (int f = 0; f < L.g.dim; ++f) F.agg.gather(F.A.c[f], L.A.c[f], f);
+      } else {
+        mg::restrict_coefficients(mg::Transfer{F.g, L.g, F.ratio}, F.A, L.A);
+      }
+    }
+    poisson::active_mask(L.g, L.A, L.mask);
+    L.comm.exchange(L.g, L.mask);
+    if (l + 1 < levels_.size() && L.gather_next && !levels_[l + 1].comm.member()) {
+      for (int f = 0; f < L.g.dim; ++f) L.agg.gather(L.A.c[f], ScalarField(), f);
+      break;
+    }
+  }
+  // Weights of the compatibility projection: kappa on active fine cells.
+  const MgLevel& L0 = levels_[0];
+  const ScalarField w = kappa_w_, m = L0.mask, k = metric_.kappa;
+  const bool cut = metric_.has_cut_cells();
+  par_for("pressure::weights", L0.g.cells(),
+          KOKKOS_LAMBDA(int i, int j, int k3) { w(i, j, k3) = m(i, j, k3) * (cut ? k(i, j, k3) : Real(1)); });
+  weight_sum_ = L0.comm.sum(mg::dot(L0.g, kappa_w_, L0.mask));
+}
+
+}  // namespace drum::pressure

@@ -1,0 +1,58 @@
+// Multigrid building blocks on one block of one level (no MPI here; the
+// host-side hierarchy in core/pressure/ exchanges halos between calls):
+//
+//   smooth_red_black   Gauss-Seidel on one colour, colour = (gi+gj+gk) mod 2
+//                      with GLOBAL indices so that any rank count sweeps the
+//                      same cells in the same order (identical results).
+//   restrict_*         coarse value = mean of the children (r_a = 2 or 1 per
+//                      axis: semi-coarsening once an axis is exhausted);
+//                      couplings: c_F = mean(c_f over the sub-faces)/r_f^2,
+//                      i.e. mean(a beta)/H_f^2 (the rediscretised operator on
+//                      the coarse grid, apertures coarsened consistently).
+//   prolong_add        cell-centred (bi/tri)linear interpolation, weights 3/4
+//                      and 1/4 per refined axis, renormalised over ACTIVE
+//                      coarse cells so that walls and closed cells never feed
+//                      the correction (HPGMG-FV / Basilisk style).
+#pragma once
+
+#include "kernels/poisson/poisson_point.hpp"
+
+namespace drum::mg {
+
+using poisson::PoissonCoef;
+
+// Fine/coarse pair: coarse local cell I has children r_a I + s, s < r_a.
+struct Transfer {
+  Grid fine, coarse;
+  Int3 ratio{{2, 2, 1}};
+};
+
+void smooth_red_black(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour);
+
+void restrict_cells(const Transfer& t, const ScalarField& fine, const ScalarField& coarse);
+void restrict_coefficients(const Transfer& t, const PoissonCoef& fine, const PoissonCoef& coarse);
+void prolong_add(const Transfer& t, const ScalarField& x_coarse, const ScalarField& mask_coarse,
+                 const ScalarField& x_fine, const ScalarField& mask_fine);
+
+// Vector kernels over interior cells (local partial sums; the caller reduces).
+void set_zero(const Grid& g, const ScalarField& x);
+Real dot(const Grid& g, const ScalarField& a, const ScalarField& b);
+// q = A p, returns sum p q.
+Real apply_dot(const Grid& g, const PoissonCoef& A, const ScalarField& p, const ScalarField& q);
+// x += alpha p, r -= alpha q, returns sum r^2.
+Real cg_update(const Grid& g, Real alpha, const ScalarField& p, const ScalarField& q, const ScalarField& x,
+               const ScalarField& r);
+// p = (z - shift mask) + beta p, and z -= shift mask.
+void cg_direction(const Grid& g, const ScalarField& z, Real shift, const ScalarField& mask, Real beta,
+                  const ScalarField& p);
+// Sums for the projected flexible CG step.
+void cg_sums(const Grid& g, const ScalarField& z, const ScalarField& r, const ScalarField& q,
+             const ScalarField& mask, Real sums[5]);  // {z r, z q, z mask, q mask, r mask}
+// y = a x + y over interior cells.
+void axpy(const Grid& g, Real a, const ScalarField& x, const ScalarField& y);
+// Jacobi-preconditioned copy z = r / D (coarsest-level CG).
+void diag_scale(const Grid& g, const PoissonCoef& A, const ScalarField& r, const ScalarField& z);
+// x -= shift mask (removing the null-space component of a singular problem).
+void shift_masked(const Grid& g, Real shift, const ScalarField& mask, const ScalarField& x);
+
+}  // namespace drum::mg

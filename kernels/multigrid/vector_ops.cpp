@@ -1,0 +1,99 @@
+// Vector kernels of the Krylov and multigrid cycles (multigrid_ops.hpp),
+// fused so that each CG step reads every vector as few times as possible.
+#include "core/par_for.hpp"
+#include "kernels/multigrid/multigrid_ops.hpp"
+
+namespace drum::mg {
+
+void set_zero(const Grid& g, const ScalarField& x) {
+  par_for("mg::set_zero", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { x(i, j, k) = 0; });
+}
+
+Real dot(const Grid& g, const ScalarField& a, const ScalarField& b) {
+  return par_sum("mg::dot", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { return a(i, j, k) * b(i, j, k); });
+}
+
+Real apply_dot(const Grid& g, const PoissonCoef& A, const ScalarField& p, const ScalarField& q) {
+  return par_sum("mg::apply_dot", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    const Real v = poisson::apply_at(A, p, i, j, k);
+    q(i, j, k) = v;
+    return v * p(i, j, k);
+  });
+}
+
+Real cg_update(const Grid& g, Real alpha, const ScalarField& p, const ScalarField& q, const ScalarField& x,
+               const ScalarField& r) {
+  return par_sum("mg::cg_update", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    x(i, j, k) += alpha * p(i, j, k);
+    const Real v = r(i, j, k) - alpha * q(i, j, k);
+    r(i, j, k) = v;
+    return v * v;
+  });
+}
+
+void cg_direction(const Grid& g, const ScalarField& z, Real shift, const ScalarField& mask, Real beta,
+                  const ScalarField& p) {
+  par_for("mg::cg_direction", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    const Real zz = z(i, j, k) - shift * mask(i, j, k);
+    z(i, j, k) = zz;
+    p(i, j, k) = zz + beta * p(i, j, k);
+  });
+}
+
+namespace {
+struct Sums5 {
+  Real v[5];
+  KOKKOS_INLINE_FUNCTION Sums5() { for (int a = 0; a < 5; ++a) v[a] = 0; }
+  KOKKOS_INLINE_FUNCTION Sums5& operator+=(const Sums5& o) {
+    for (int a = 0; a < 5; ++a) v[a] += o.v[a];
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile Sums5& o) volatile {
+    for (int a = 0; a < 5; ++a) v[a] += o.v[a];
+  }
+};
+}  // namespace
+}  // namespace drum::mg
+
+namespace Kokkos {
+template <>
+struct reduction_identity<drum::mg::Sums5> {
+  KOKKOS_FORCEINLINE_FUNCTION static drum::mg::Sums5 sum() { return drum::mg::Sums5(); }
+};
+}  // namespace Kokkos
+
+namespace drum::mg {
+
+void cg_sums(const Grid& g, const ScalarField& z, const ScalarField& r, const ScalarField& q,
+             const ScalarField& mask, Real sums[5]) {
+  Sums5 s;
+  par_reduce(
+      "mg::cg_sums", g.cells(),
+      KOKKOS_LAMBDA(int i, int j, int k, Sums5& acc) {
+        const Real m = mask(i, j, k), zz = z(i, j, k), qq = q(i, j, k);
+        acc.v[0] += zz * r(i, j, k);
+        acc.v[1] += zz * qq;
+        acc.v[2] += zz * m;
+        acc.v[3] += qq * m;
+        acc.v[4] += r(i, j, k) * m;
+      },
+      Kokkos::Sum<Sums5>(s));
+  for (int a = 0; a < 5; ++a) sums[a] = s.v[a];
+}
+
+void axpy(const Grid& g, Real a, const ScalarField& x, const ScalarField& y) {
+  par_for("mg::axpy", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { y(i, j, k) += a * x(i, j, k); });
+}
+
+void diag_scale(const Grid& g, const PoissonCoef& A, const ScalarField& r, const ScalarField& z) {
+  par_for("mg::diag_scale", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    const Real d = poisson::diag_at(A, i, j, k);
+    z(i, j, k) = d > 0 ? r(i, j, k) / d : Real(0);
+  });
+}
+
+void shift_masked(const Grid& g, Real shift, const ScalarField& mask, const ScalarField& x) {
+  par_for("mg::shift_masked", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { x(i, j, k) -= shift * mask(i, j, k); });
+}
+
+}  // namespace drum::mg

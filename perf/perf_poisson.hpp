@@ -1,0 +1,28 @@
+// `drum_perf poisson`: the POISSON.md pressure benchmark with our solver,
+// timed like the library drivers (setup and solve separately, x0 = 0,
+// relative unpreconditioned 2-norm residual, best of `nrep` solves).
+#pragma once
+
+#include <mpi.h>
+
+#include <string>
+
+#include "core/pressure/drum_benchmark.hpp"
+#include "core/pressure/poisson_solver.hpp"
+
+namespace drum::perf {
+
+struct PoissonBenchOptions {
+  pressure::BenchmarkSpec spec;
+  double ratio = 1230;  // rho_heavy / 1.2 (1230 means the exact 1476 / 1.2)
+  double tol = 1e-8;
+  int nrep = 3;
+  std::string cycle = "V";
+  int nu = 2;           // pre- and post-smoothing sweeps
+  bool krylov = true;
+};
+
+// Prints one result line (JSON or text) on rank 0; returns 0.
+int run_poisson_benchmark(const PoissonBenchOptions& o, bool json, MPI_Comm comm);
+
+}  // namespace drum::perf
