@@ -68,7 +68,10 @@ void commit_temp_file(const std::string& tmp, const std::string& path) {
 void write_file_atomic(const std::string& path, const std::string& data) {
   const std::string tmp = temp_name(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot write", path, errno);
+  if (fd < 0) {
+    const int err = errno;
+    fail("cannot write", path, err);
+  }
   const char* p = data.data();
   size_t left = data.size();
   while (left > 0) {
@@ -102,22 +105,39 @@ void write_file_atomic(const std::string& path, const std::string& data) {
   fsync_dir(dir_name(path));
 }
 
+std::string folder_problem(const std::string& dir) {
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0) return std::strerror(errno);
+  if (!S_ISDIR(st.st_mode)) return std::strerror(ENOTDIR);
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) return std::strerror(errno);
+  return "";
+}
+
 void ensure_directory(const std::string& dir) {
   if (dir.empty() || dir == "." || dir == "/") return;
   struct stat st;
   if (::stat(dir.c_str(), &st) == 0) {
     if (!S_ISDIR(st.st_mode)) fail("cannot use output folder", dir, ENOTDIR);
-    if (::access(dir.c_str(), W_OK | X_OK) != 0) fail("cannot write into folder", dir, errno);
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+      const int err = errno;
+      fail("cannot write into folder", dir, err);
+    }
     return;
   }
   const std::string parent = dir_name(dir);
   if (parent != dir) ensure_directory(parent);
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) fail("cannot create folder", dir, errno);
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) {
+    const int err = errno;
+    fail("cannot create folder", dir, err);
+  }
 }
 
 std::string read_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail("cannot read", path, errno);
+  if (fd < 0) {
+    const int err = errno;
+    fail("cannot read", path, err);
+  }
   std::string out;
   char buf[1 << 16];
   for (;;) {

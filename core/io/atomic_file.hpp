@@ -35,6 +35,10 @@ void commit_temp_file(const std::string& tmp, const std::string& path);
 // or if the path exists and is not a writable folder.
 void ensure_directory(const std::string& dir);
 
+// "" if `dir` is a folder this process can create files in, else the
+// strerror text of why not (ENOENT, ENOTDIR, EACCES, EROFS ...).
+std::string folder_problem(const std::string& dir);
+
 // Folder part of a path ("." when there is none) and the last component.
 std::string dir_name(const std::string& path);
 std::string base_name(const std::string& path);

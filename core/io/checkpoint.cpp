@@ -143,8 +143,8 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, con
   const std::string tmp = temp_name(path, pid0);
   h5::Status st;
   if (rank == 0) {
-    const std::string dir = dir_name(path);
-    st.check(::access(dir.c_str(), W_OK | X_OK) == 0, "cannot write checkpoint " + path + ": " + std::strerror(errno));
+    const std::string problem = folder_problem(dir_name(path));
+    st.check(problem.empty(), "cannot write checkpoint " + path + ": " + problem);
   }
   st.raise(comm);
   {
@@ -242,7 +242,11 @@ CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Gri
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   h5::Status st;
-  if (rank == 0) st.check(::access(path.c_str(), R_OK) == 0, "cannot read checkpoint " + path + ": " + std::strerror(errno));
+  if (rank == 0) {
+    const bool readable = ::access(path.c_str(), R_OK) == 0;
+    const int err = errno;
+    st.check(readable, "cannot read checkpoint " + path + ": " + std::strerror(err));
+  }
   st.raise(comm);
   const std::string scene = h5::broadcast(expected_scene_text, comm);
   h5::Quiet quiet;
