@@ -1,0 +1,77 @@
+// Geometric VoF advection of one time step on a decomposed grid: the sweep
+// sequence (halo exchange, wall values, PLIC reconstruction, split sweep,
+// small-cell merge) of kernels/vof, sub-cycled so that every sweep has
+// |u| dt_sub / h <= cfl_max (1/2: split PLIC with the Weymouth-Yue
+// dilatation term is bounded only up to there), sweep order alternated
+// every sub-step (x y z, then z y x). DESIGN.md section 2 step 2.
+//
+//   advect_vof(vof, alpha, c, u, dt) -> substeps taken
+//
+// alpha is the granular volume fraction of the open part of each cell, c the
+// species-1 concentration in the grains (empty View: mono-disperse). u must
+// be discretely divergence free (sum_f a_f u_f A_f = 0 per cell) for mass to
+// be conserved to round-off; its ghost faces must be valid (exchanged).
+#pragma once
+
+#include "core/decomposition.hpp"
+#include "kernels/vof/advect_sweep.hpp"
+
+namespace drum::vof {
+
+struct VofOptions {
+  Real cfl_max = Real(0.5);     // per sweep
+  Real kappa_merge = Real(0.5);  // cut cells below this open fraction are merged
+};
+
+struct VofStats {
+  int substeps = 0;
+  Real cfl = 0;  // max |u| dt / h of the whole step (before sub-cycling)
+};
+
+class VofAdvector {
+ public:
+  // Box scene: no cut cells.
+  VofAdvector(const Decomposition& dec, VofOptions opt = {});
+  // Drum scene: kappa per cell and aperture per face family of this block
+  // (ghosts included, as core/geometry builds them).
+  VofAdvector(const Decomposition& dec, const ScalarField& kappa, const ScalarField aperture[3], VofOptions opt = {});
+
+  VofStats advect(const ScalarField& alpha, const ScalarField& c, const FaceField& u, Real dt);
+
+  // Ghost layers of a cell field: halo exchange, zero gradient at box walls,
+  // and (cut cells) closed cells given the mean of their open neighbours.
+  void fill_ghosts(const ScalarField& f) const;
+
+  // Global sums over the open volume: sum kappa alpha h^d and sum kappa c alpha h^d.
+  Real granular_volume(const ScalarField& alpha) const;
+  Real species_volume(const ScalarField& alpha, const ScalarField& c) const;
+  // Global min and max of alpha over open interior cells.
+  void bounds(const ScalarField& alpha, Real& lo, Real& hi) const;
+
+  bool has_cut_cells() const { return cut_; }
+  const CutMetric& cut_metric() const { return met_; }
+  long merged_cells() const { return merged_; }  // global count of slave cells
+  long steps() const { return steps_; }
+
+ private:
+  const Decomposition& dec_;
+  Grid g_;
+  VofOptions opt_;
+  bool cut_ = false;
+  CutMetric met_;
+  long merged_ = 0;
+  long steps_ = 0;
+  Plic plic_;
+  ScalarField a_work_, q_a_, q_b_, cc_, c0_;
+
+  void allocate();
+  Real max_cfl(const FaceField& u, Real dt) const;
+  void substep(ScalarField& a_cur, ScalarField& a_nxt, ScalarField& q_cur, ScalarField& q_nxt, const FaceField& u,
+               Real dt, bool species);
+};
+
+inline VofStats advect_vof(VofAdvector& vof, const ScalarField& alpha, const ScalarField& c, const FaceField& u, Real dt) {
+  return vof.advect(alpha, c, u, dt);
+}
+
+}  // namespace drum::vof

@@ -1,0 +1,112 @@
+#include "kernels/vof/advect_sweep.hpp"
+
+#include "core/par_for.hpp"
+#include "kernels/vof/plic_point.hpp"
+
+namespace drum::vof {
+
+namespace {
+
+// Volume Q (units of h^d) and granular volume F through the face of family
+// `axis` with storage index (i, j, k): donor below the face if u > 0.
+template <int D, class Metric>
+KOKKOS_INLINE_FUNCTION void face_flux(const Metric& met, const ScalarField& u, const ScalarField& alpha,
+                                      const ScalarField& q, const ScalarField& m0, const ScalarField& m1,
+                                      const ScalarField& m2, const ScalarField& pa, int axis, Real cfl_scale,
+                                      int i, int j, int k, Real& Q, Real& F, Real& Fq) {
+  const Real s = u(i, j, k) * cfl_scale;  // |u| dt / h with sign
+  Q = s * met.aperture(axis, i, j, k);
+  F = 0;
+  Fq = 0;
+  if (Q == 0) return;
+  const bool up = s > 0;
+  const int di = up && axis == 0 ? i - 1 : i, dj = up && axis == 1 ? j - 1 : j, dk = up && axis == 2 ? k - 1 : k;
+  const Real c = alpha(di, dj, dk);
+  Real g = c;
+  if (c > kPureEps && c < 1 - kPureEps) {
+    const Real m[3] = {m0(di, dj, dk), m1(di, dj, dk), D == 3 ? m2(di, dj, dk) : Real(0)};
+    g = slab_fraction<D>(m, pa(di, dj, dk), axis, up ? s : -s, up);
+  }
+  F = g * Q;
+  if (q.size() > 0) Fq = c > kPureEps ? (q(di, dj, dk) / c) * F : Real(0);
+}
+
+template <int D, class Metric>
+void sweep(const Grid& g, const Metric& met, const Plic& plic, const SweepFields& f, int axis, Real dt) {
+  const ScalarField alpha = f.alpha, q = f.q, an = f.alpha_new, qn = f.q_new, cc = f.cc, c0 = f.c0, u = f.u;
+  const ScalarField m0 = plic.m[0], m1 = plic.m[1], m2 = plic.m[2], pa = plic.a;
+  const Real cfl_scale = dt / g.h;
+  const bool species = q.size() > 0;
+  const int ei = axis == 0, ej = axis == 1, ek = axis == 2;
+  par_for("vof::advect_sweep", g.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+    const Real V = met.kappa(i, j, k);
+    if (Metric::cut && V <= 0) {
+      an(i, j, k) = 0;
+      if (species) qn(i, j, k) = 0;
+      return;
+    }
+    Real Ql, Fl, Fql, Qh, Fh, Fqh;
+    face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, axis, cfl_scale, i, j, k, Ql, Fl, Fql);
+    face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, axis, cfl_scale, i + ei, j + ej, k + ek, Qh, Fh, Fqh);
+    const Real dil = cc(i, j, k) * (Qh - Ql);
+    const Real w = V * alpha(i, j, k) + (Fl - Fh) + dil;
+    an(i, j, k) = Metric::cut ? w : w / V;
+    if (species) {
+      const Real wq = V * q(i, j, k) + (Fql - Fqh) + c0(i, j, k) * dil;
+      qn(i, j, k) = Metric::cut ? wq : wq / V;
+    }
+  });
+}
+
+}  // namespace
+
+void advect_sweep(const Grid& g, const BoxMetric& met, const Plic& plic, const SweepFields& f, int axis, Real dt) {
+  if (g.dim == 3) sweep<3>(g, met, plic, f, axis, dt);
+  else sweep<2>(g, met, plic, f, axis, dt);
+}
+
+void advect_sweep(const Grid& g, const CutMetric& met, const Plic& plic, const SweepFields& f, int axis, Real dt) {
+  if (g.dim == 3) sweep<3>(g, met, plic, f, axis, dt);
+  else sweep<2>(g, met, plic, f, axis, dt);
+}
+
+void merge_small_cells(const Grid& g, const CutMetric& met, const ScalarField& w, const ScalarField& w_q,
+                       const ScalarField& alpha, const ScalarField& q) {
+  const ScalarField kappa = met.kappa_c;
+  const View3<int> owner = met.owner;
+  const bool species = w_q.size() > 0;
+  const int rz = g.dim == 3 ? 1 : 0;
+  par_for("vof::merge_small_cells", g.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+    const int code = owner(i, j, k);
+    if (code == kClosed) return;  // closed cells keep their wall-extension value
+    if (code == kSelf) {
+      const Real V = kappa(i, j, k);
+      alpha(i, j, k) = w(i, j, k) / V;
+      if (species) q(i, j, k) = w_q(i, j, k) / V;
+      return;
+    }
+    int mi = i, mj = j, mk = k;
+    if (code != kSelf + 100) {
+      int p, qq, r;
+      unpack_offset(code, p, qq, r);
+      mi += p; mj += qq; mk += r;
+    }
+    // Sum over the group in a fixed order, so every member gets the same bits.
+    Real sw = 0, swq = 0, sv = 0;
+    for (int r = -rz; r <= rz; ++r)
+      for (int qq = -1; qq <= 1; ++qq)
+        for (int p = -1; p <= 1; ++p) {
+          const int ci = mi + p, cj = mj + qq, ck = mk + r;
+          const int oc = owner(ci, cj, ck);
+          const bool member = (p == 0 && qq == 0 && r == 0) ? true : (oc == (1 - p) + 3 * (1 - qq) + 9 * (1 - r));
+          if (!member) continue;
+          sw += w(ci, cj, ck);
+          sv += kappa(ci, cj, ck);
+          if (species) swq += w_q(ci, cj, ck);
+        }
+    alpha(i, j, k) = sw / sv;
+    if (species) q(i, j, k) = swq / sv;
+  });
+}
+
+}  // namespace drum::vof

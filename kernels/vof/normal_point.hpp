@@ -1,0 +1,120 @@
+// Interface normals of PLIC from the 3^d block of volume fractions around a
+// cell, pointwise. m points from grains to air (m ~ -grad alpha), in cell
+// units; st[(p+1) + 3 (q+1) + 9 (r+1)] is alpha at offset (p, q, r).
+//
+// 2D: ELVIRA (Pilliod & Puckett, J. Comput. Phys. 199, 2004): six candidate
+// slopes (backward, central, forward differences of the column sums along x
+// and along y); the one whose plane reproduces the 3x3 block best in the L2
+// sense wins. Exact for any straight line the block resolves.
+// 3D: mixed Youngs-centred (Aulisa et al., J. Comput. Phys. 225, 2007): the
+// three centred-column (height) candidates, the one most aligned with its own
+// column axis; Youngs' gradient replaces it where that axis does not
+// dominate the normal it gives (the columns are then truncated: thin or
+// under-resolved features). Exact for planes whose columns are complete.
+#pragma once
+
+#include "kernels/vof/plic_point.hpp"
+
+namespace drum::vof {
+
+KOKKOS_INLINE_FUNCTION int st_index(int p, int q, int r) { return (p + 1) + 3 * (q + 1) + 9 * (r + 1); }
+
+// Youngs: -grad alpha by the 3^d-weighted (1-2-1 smoothed) centred difference.
+template <int D>
+KOKKOS_INLINE_FUNCTION void youngs_normal(const Real st[27], Real m[3]) {
+  m[0] = m[1] = m[2] = 0;
+  const int rlo = D == 3 ? -1 : 0, rhi = D == 3 ? 1 : 0;
+  for (int r = rlo; r <= rhi; ++r)
+    for (int q = -1; q <= 1; ++q)
+      for (int p = -1; p <= 1; ++p) {
+        const Real w = Real((2 - p * p) * (2 - q * q) * (D == 3 ? 2 - r * r : 1));
+        const Real v = st[st_index(p, q, r)];
+        m[0] -= w * p * v;
+        m[1] -= w * q * v;
+        m[2] -= w * r * v;
+      }
+}
+
+// Mean squared misfit of the plane (m, a of the centre cell) over the 3x3 block.
+KOKKOS_INLINE_FUNCTION Real elvira_misfit(const Real st[27], const Real m[3], Real a) {
+  Real e = 0;
+  for (int q = -1; q <= 1; ++q)
+    for (int p = -1; p <= 1; ++p) {
+      const Real d = cell_fraction<2>(m, a - m[0] * p - m[1] * q) - st[st_index(p, q, 0)];
+      e += d * d;
+    }
+  return e;
+}
+
+KOKKOS_INLINE_FUNCTION void elvira_normal(const Real st[27], Real m[3]) {
+  Real hx[3], hy[3];  // column sums along y (indexed by p) and along x (by q)
+  for (int t = -1; t <= 1; ++t) {
+    hx[t + 1] = st[st_index(t, -1, 0)] + st[st_index(t, 0, 0)] + st[st_index(t, 1, 0)];
+    hy[t + 1] = st[st_index(-1, t, 0)] + st[st_index(0, t, 0)] + st[st_index(1, t, 0)];
+  }
+  const Real sy = hy[0] >= hy[2] ? Real(1) : Real(-1);  // grains below: m_y > 0
+  const Real sx = hx[0] >= hx[2] ? Real(1) : Real(-1);  // grains on the left: m_x > 0
+  const Real c = st[st_index(0, 0, 0)];
+  Real best = Real(1e300);
+  m[2] = 0;
+  for (int cand = 0; cand < 6; ++cand) {
+    const Real* h = cand < 3 ? hx : hy;
+    const int kind = cand % 3;
+    const Real slope = kind == 0 ? h[1] - h[0] : (kind == 1 ? Real(0.5) * (h[2] - h[0]) : h[2] - h[1]);
+    Real mc[3] = {0, 0, 0};
+    if (cand < 3) { mc[0] = -slope; mc[1] = sy; } else { mc[0] = sx; mc[1] = -slope; }
+    const Real a = cell_alpha<2>(mc, c);
+    const Real e = elvira_misfit(st, mc, a);
+    if (e < best) { best = e; m[0] = mc[0]; m[1] = mc[1]; }
+  }
+}
+
+// Centred-column candidate with columns along axis `ax` (3D).
+KOKKOS_INLINE_FUNCTION void column_normal(const Real st[27], int ax, Real m[3]) {
+  const int a1 = (ax + 1) % 3, a2 = (ax + 2) % 3;
+  auto at = [&](int along, int o1, int o2) {
+    int o[3];
+    o[ax] = along; o[a1] = o1; o[a2] = o2;
+    return st[st_index(o[0], o[1], o[2])];
+  };
+  auto height = [&](int o1, int o2) { return at(-1, o1, o2) + at(0, o1, o2) + at(1, o1, o2); };
+  Real lower = 0, upper = 0;
+  for (int o2 = -1; o2 <= 1; ++o2)
+    for (int o1 = -1; o1 <= 1; ++o1) { lower += at(-1, o1, o2); upper += at(1, o1, o2); }
+  m[ax] = lower >= upper ? Real(1) : Real(-1);
+  m[a1] = -Real(0.5) * (height(1, 0) - height(-1, 0));
+  m[a2] = -Real(0.5) * (height(0, 1) - height(0, -1));
+}
+
+KOKKOS_INLINE_FUNCTION Real l1(const Real m[3]) { return kmath::fabs(m[0]) + kmath::fabs(m[1]) + kmath::fabs(m[2]); }
+
+KOKKOS_INLINE_FUNCTION void myc_normal(const Real st[27], Real m[3]) {
+  Real best = -1;
+  for (int ax = 0; ax < 3; ++ax) {
+    Real mc[3];
+    column_normal(st, ax, mc);
+    const Real own = kmath::fabs(mc[ax]) / l1(mc);
+    if (own > best) { best = own; m[0] = mc[0]; m[1] = mc[1]; m[2] = mc[2]; }
+  }
+  // The chosen columns are complete only if their axis dominates the normal
+  // they produce (|m_ax| >= the other components); otherwise the heights are
+  // truncated and Youngs' gradient is the better estimate.
+  Real mx = 0;
+  for (int a = 0; a < 3; ++a) mx = kmath::max(mx, kmath::fabs(m[a]));
+  if (best * l1(m) < mx * (1 - Real(1e-12))) {
+    Real my[3];
+    youngs_normal<3>(st, my);
+    if (l1(my) > 0) { m[0] = my[0]; m[1] = my[1]; m[2] = my[2]; }
+  }
+}
+
+template <int D>
+KOKKOS_INLINE_FUNCTION void interface_normal(const Real st[27], Real m[3]) {
+  if (D == 2) elvira_normal(st, m);
+  else myc_normal(st, m);
+  const Real s = l1(m);
+  if (s > 0) for (int k = 0; k < 3; ++k) m[k] /= s;
+  else { m[0] = 1; m[1] = m[2] = 0; }  // symmetric block: any plane conserves
+}
+
+}  // namespace drum::vof

@@ -1,0 +1,25 @@
+// PLIC reconstruction launch: for every cell of a range, the interface normal
+// m (normal_point.hpp: ELVIRA in 2D, mixed Youngs-centred in 3D, from the
+// 3^d block of alpha) and the plane constant a with |{m.xi <= a} ∩ cell| =
+// alpha (plic_point.hpp), in cell-local units xi in [0,1]^d. Pure cells
+// (alpha <= eps or >= 1 - eps) get m = 0 and carry alpha as they are.
+// The stencil reads one layer around the range: alpha must be valid there
+// (halo exchange and wall values first).
+#pragma once
+
+#include "core/grid.hpp"
+
+namespace drum::vof {
+
+constexpr Real kPureEps = Real(1e-12);
+
+struct Plic {
+  ScalarField m[3];  // normal components (m[2] unused in 2D)
+  ScalarField a;     // plane constant
+};
+
+Plic make_plic(const Grid& g);
+
+void reconstruct_plic(const Grid& g, const Range3& r, const ScalarField& alpha, const Plic& plic);
+
+}  // namespace drum::vof
