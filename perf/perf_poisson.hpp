@@ -17,7 +17,7 @@ struct PoissonBenchOptions {
   double ratio = 1230;  // rho_heavy / 1.2 (1230 means the exact 1476 / 1.2)
   double tol = 1e-8;
   int nrep = 3;
-  std::string cycle = "V";
+  std::string cycle = "F";
   int nu = 2;           // pre- and post-smoothing sweeps
   bool krylov = true;
 };

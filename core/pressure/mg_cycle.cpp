@@ -164,7 +164,14 @@ SolveStats PoissonSolver::solve(const ScalarField& rhs, const ScalarField& p) {
   Real rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
   st.initial_residual = std::sqrt(rr) / bnorm;
   if (opt_.krylov) {
-    st.iterations = solve_cg(p, r0_, bnorm);
+    // Restart from the true residual if the recursive one drifted below it
+    // (tiny cut cells and the density jump make A ill-conditioned).
+    for (int restart = 0; restart < 3; ++restart) {
+      st.iterations += solve_cg(p, r0_, bnorm);
+      L.comm.exchange(g, p);
+      rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+      if (std::sqrt(rr) <= opt_.tol * bnorm || st.iterations >= opt_.max_iterations) break;
+    }
   } else {
     while (st.iterations < opt_.max_iterations && std::sqrt(rr) > opt_.tol * bnorm) {
       precondition(r0_, z_);

@@ -89,7 +89,6 @@ PoissonSolver::PoissonSolver(MPI_Comm comm, const Grid& local, const int nb[3][2
   kappa_w_ = make_cell_field(local, "mg::kappa_w");
   b0_ = make_cell_field(local, "mg::b0");
   r0_ = make_cell_field(local, "mg::r0");
-  x0_ = make_cell_field(local, "mg::x0");
   p_ = make_cell_field(local, "mg::p");
   q_ = make_cell_field(local, "mg::q");
   z_ = make_cell_field(local, "mg::z");

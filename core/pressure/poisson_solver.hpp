@@ -37,7 +37,7 @@ using poisson::PoissonMetric;
 enum class CycleType { V, W, F };
 
 struct MgOptions {
-  CycleType cycle = CycleType::V;
+  CycleType cycle = CycleType::F;
   int pre_smooth = 2, post_smooth = 2;
   long coarse_max_cells = 64;  // stop coarsening at or below this many global cells
   bool krylov = true;          // MG-preconditioned CG; false: stationary cycles
@@ -123,7 +123,7 @@ class PoissonSolver {
   MgOptions opt_;
   bool singular_ = true;
   std::vector<MgLevel> levels_;
-  ScalarField rho0_, kappa_w_, b0_, r0_, x0_, p_, q_, z_;
+  ScalarField rho0_, kappa_w_, b0_, r0_, p_, q_, z_;
   ScalarField cp_, cq_, cz_;  // coarsest-level CG vectors
   Real weight_sum_ = 0;       // sum of kappa over active cells
 };
