@@ -52,15 +52,31 @@ void Status::raise(MPI_Comm comm) const {
   throw IoError(msg);
 }
 
-Id create_file(const std::string& path, MPI_Comm comm) {
+namespace {
+
+// File access through MPI-IO on a communicator without a process topology:
+// Open MPI's OMPIO corrupts collective transfers on Cartesian communicators
+// (open-mpi/ompi#12718, seen here with 4 ranks), and HDF5 needs none.
+Id mpio_access(MPI_Comm comm) {
   Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm plain = MPI_COMM_NULL;
+  MPI_Comm_split(comm, 0, rank, &plain);
+  H5Pset_fapl_mpio(fapl.get(), plain, MPI_INFO_NULL);  // HDF5 keeps its own duplicate
+  MPI_Comm_free(&plain);
+  return fapl;
+}
+
+}  // namespace
+
+Id create_file(const std::string& path, MPI_Comm comm) {
+  Id fapl = mpio_access(comm);
   return Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
 }
 
 Id open_file(const std::string& path, MPI_Comm comm) {
-  Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL);
+  Id fapl = mpio_access(comm);
   return Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
 }
 

@@ -107,6 +107,7 @@ TEST_CASE("checkpoint round trip is bitwise on this rank count and across rank c
       const std::string path = dir / "checkpoint.h5";
       write_checkpoint(path, world, s, kScene, {{"git", "abc123"}, {"note", "x = 1, y = \"2\""}});
       State r = make_state(g, bidisperse);
+      INFO("read back on all ranks");
       const CheckpointInfo info = read_checkpoint(path, world, r, kScene);
       require_same_state(s, r, g);
       REQUIRE(info.ranks_written == world.size());
@@ -121,6 +122,7 @@ TEST_CASE("checkpoint round trip is bitwise on this rank count and across rank c
         Decomposition self(MPI_COMM_SELF, global);
         State one = make_state(self.local_grid(), bidisperse);
         fill_state(s = make_state(self.local_grid(), bidisperse), self.local_grid());
+        INFO("read on rank 0 alone");
         read_checkpoint(path, self, one, kScene);
         require_same_state(s, one, self.local_grid());
         // ... and written on one rank, read below on all ranks.
@@ -130,6 +132,7 @@ TEST_CASE("checkpoint round trip is bitwise on this rank count and across rank c
       State back = make_state(g, bidisperse);
       State want = make_state(g, bidisperse);
       fill_state(want, g);
+      INFO("written on one rank, read on all");
       const CheckpointInfo one_info = read_checkpoint(dir / "one.h5", world, back, kScene);
       REQUIRE(one_info.ranks_written == 1);
       require_same_state(want, back, g);
