@@ -1,0 +1,60 @@
+#include "core/vof/vof_case.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/vof/advect_vof.hpp"
+
+namespace drum::vof {
+
+VofCaseResult run_vof_box_case(const VofBoxCase& c, int n, MPI_Comm comm) {
+  if (n < 8) throw std::invalid_argument("vof case: need at least 8 cells across, got " + std::to_string(n));
+  const double t0 = MPI_Wtime();
+  const Real h = (c.hi - c.lo) / n;
+  const Grid global = make_global_grid(2, {{n, n, 1}}, h, {{c.lo, c.lo, 0}});
+  Decomposition dec(comm, global);
+  const Grid& g = dec.local_grid();
+  ScalarField alpha = make_cell_field(g, "alpha"), ref = make_cell_field(g, "alpha_exact");
+  init_fraction(g, ref, c.shape);
+  Kokkos::deep_copy(alpha, ref);
+  FaceField u0(g, "u0"), u(g, "u");
+  stream_velocity(g, u0, c.psi0);
+  VofAdvector vof(dec);
+  vof.fill_ghosts(alpha);
+  const Real mass0 = vof.granular_volume(alpha);
+  const Real dt_cfl = c.cfl * h / (c.f_max * c.u0_max);
+  const long steps = long(std::ceil(c.t_end / std::min(c.dt_max, dt_cfl) * (1 - 1e-12)));
+  const Real dt = c.t_end / steps;
+  VofCaseResult r;
+  r.alpha_min = 1;
+  r.alpha_max = 0;
+  for (long s = 0; s < steps; ++s) {
+    const FaceField* us = &u0;
+    if (c.f) {
+      scale_velocity(g, u0, c.f((s + Real(0.5)) * dt), u);
+      us = &u;
+    }
+    r.substeps += vof.advect(alpha, ScalarField(), *us, dt).substeps;
+    Real lo, hi;
+    vof.bounds(alpha, lo, hi);
+    r.alpha_min = std::min(r.alpha_min, lo);
+    r.alpha_max = std::max(r.alpha_max, hi);
+  }
+  r.steps = steps;
+  r.mass_drift = std::fabs(vof.granular_volume(alpha) - mass0) / mass0;
+  const FractionError e = fraction_error(dec, alpha, ref);
+  r.row.n = n;
+  r.row.cells = global.global_cells();
+  r.row.error_l1 = e.l1;
+  r.row.error_l2 = e.l2;
+  r.row.error_max = e.max;
+  r.row.wall_s = MPI_Wtime() - t0;
+  if (r.mass_drift > 1e-12 || r.alpha_min < -1e-12 || r.alpha_max > 1 + 1e-12)
+    throw std::runtime_error("vof case: mass drift " + std::to_string(r.mass_drift) + " or bounds [" +
+                             std::to_string(r.alpha_min) + ", " + std::to_string(r.alpha_max) + "] violated at n = " +
+                             std::to_string(n));
+  return r;
+}
+
+}  // namespace drum::vof

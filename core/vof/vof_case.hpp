@@ -1,0 +1,37 @@
+// Driver of the box VoF verification cases (converge vortex, basilisk-rotate,
+// basilisk-reversed): a shape carried by a prescribed, exactly divergence-free
+// 2D velocity u(t) = f(t) u0 (u0 from the stream function psi0 on the
+// vertices, f evaluated at mid-step) back onto itself at t_end, and the
+// fraction errors against the initial field. Mass drift and bounds are
+// checked on the way: a violation throws (verification failure).
+#pragma once
+
+#include <functional>
+
+#include "core/converge/converge.hpp"
+#include "core/vof/vof_setup.hpp"
+
+namespace drum::vof {
+
+struct VofBoxCase {
+  Real lo = 0, hi = 1;          // the square box [lo, hi]^2 (walls)
+  LevelSet shape;               // phi < 0 inside the grains
+  StreamFunction psi0;
+  std::function<Real(Real)> f;  // time factor of the velocity (empty: 1)
+  Real f_max = 1;               // max |f| over the run
+  Real u0_max = 1;              // max |u0| over the box
+  Real t_end = 1;
+  Real cfl = Real(0.5);         // dt = min(dt_max, cfl h / (f_max u0_max)), then even steps
+  Real dt_max = Real(1e30);
+};
+
+struct VofCaseResult {
+  ConvergeRow row;
+  Real mass_drift = 0;  // relative
+  Real alpha_min = 0, alpha_max = 0;
+  long steps = 0, substeps = 0;
+};
+
+VofCaseResult run_vof_box_case(const VofBoxCase& c, int n, MPI_Comm comm);
+
+}  // namespace drum::vof
