@@ -48,7 +48,7 @@ void add_run_options(CLI::App& app, RawArgs& r) {
 
 void add_subcommands(CLI::App& app, RawArgs& r) {
   app.require_subcommand(0, 1);
-  app.add_subcommand("run", "run one scene (the default)")->fallthrough();
+  app.add_subcommand("run", "run one scene (the default); takes the options above")->fallthrough();
   CLI::App* sweep = app.add_subcommand("sweep", "run every (omega, fill) case of two LISTs");
   sweep->fallthrough();
   sweep->add_option("--omega", r.sweep_omega, "LIST of drum.omega: 1.45,4.08 or 0.2:16:8[:log]")

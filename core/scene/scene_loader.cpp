@@ -218,7 +218,7 @@ Scene load_scene(const std::string& name_or_file, const std::vector<SceneOverrid
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError("--scene " + name_or_file + ": no such file " + path);
+    throw InputError("--scene " + name_or_file + ": not a readable file: " + path);
   std::ifstream in(path);
   if (!in.good())
     throw InputError("--scene " + name_or_file + ": cannot read the file " + path);

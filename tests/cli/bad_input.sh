@@ -1,0 +1,231 @@
+#!/usr/bin/env bash
+# Bad input through the real drum_kokkos (INTERFACE.md): every case must exit
+# with status 2, print exactly ONE line on stderr that names the offending
+# value or option, print nothing on stdout, and write nothing: each case runs
+# in a fresh empty folder (its --out, and the default out/, point inside it)
+# that must still be empty afterwards, and the fixture folder must be
+# unchanged. A few good inputs (scenes, --help) must exit 0.
+#
+#   DRUM_KOKKOS   path of the drum_kokkos executable (set by ctest)
+#   DRUM_MPIRUN   optional mpirun command line, for one 2-rank case
+set -u
+# A singleton MPI start without the orted daemon: halves the ~80 starts'
+# time and changes nothing the cases check.
+export OMPI_MCA_ess_singleton_isolated="${OMPI_MCA_ess_singleton_isolated:-1}"
+K="${DRUM_KOKKOS:?set DRUM_KOKKOS to the drum_kokkos executable}"
+SCRATCH="$(mktemp -d "${TMPDIR:-/tmp}/drum_bad_input.XXXXXX")"
+trap 'rm -rf "$SCRATCH"' EXIT
+FX="$SCRATCH/fixtures"
+mkdir -p "$FX"
+
+# ---- fixtures: scene files and paths the cases point at
+GOOD_SCENE='[drum]
+radius = 0.1
+omega = 1.0
+fill = 0.3
+[material]
+rho_p = 2500
+d_p = 1e-3
+mu_s = 0.4
+mu_2 = 0.6
+[grid]
+cells = 32
+[time]
+end = 1.0
+'
+printf '%s' "$GOOD_SCENE" >"$FX/good.toml"
+printf '%s[drum\n' "$GOOD_SCENE" >"$FX/syntax.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^radius = 0.1/radiuss = 0.1/' >"$FX/unknown_key.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^cells = 32/cells = "many"/' >"$FX/wrong_type.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^fill = 0.3/fill = nan/' >"$FX/nan_fill.toml"
+printf '%s[wind]\nspeed = 3.0\n' "$GOOD_SCENE" >"$FX/unknown_section.toml"
+printf '%s[species2]\nrho_p = 1230\nd_p = 1e-3\nmu_s = 0.5\nmu_2 = 0.45\n' "$GOOD_SCENE" >"$FX/bad_species.toml"
+printf '%s[species2]\nrho_p = 1230\n' "$GOOD_SCENE" >"$FX/half_species.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^end = 1.0/end = 1.0\nrevs = 2.0/' >"$FX/end_and_revs.toml"
+mkdir -p "$FX/folder.toml"
+echo "not a folder" >"$FX/file"
+fixture_state() { (cd "$FX" && find . -printf '%p %s %T@\n' | sort | md5sum); }
+FX_STATE="$(fixture_state)"
+
+n=0
+failures=0
+declare -A seen
+
+fail() {
+  echo "FAIL [$n] $*" >&2
+  failures=$((failures + 1))
+}
+
+# bad EXPECT ARG...: ARGs may use @OUT@ (an output folder inside the case's
+# fresh folder) and @FX@ (the fixture folder).
+bad() {
+  local expect="$1"
+  shift
+  n=$((n + 1))
+  local dir="$SCRATCH/case$n"
+  mkdir -p "$dir"
+  local args=() a
+  for a in "$@"; do
+    a="${a//@OUT@/$dir/out}"
+    a="${a//@FX@/$FX}"
+    args+=("$a")
+  done
+  local key="${args[*]}"
+  [ -n "${seen[$key]:-}" ] && fail "duplicate case: $key"
+  seen[$key]=1
+  (cd "$dir" && "$K" "${args[@]}" >"$SCRATCH/stdout" 2>"$SCRATCH/stderr")
+  local status=$?
+  local lines
+  lines=$(wc -l <"$SCRATCH/stderr")
+  local msg
+  msg="$(cat "$SCRATCH/stderr")"
+  [ "$status" -eq 2 ] || fail "$key: status $status, expected 2 (stderr: $msg)"
+  [ "$lines" -eq 1 ] || fail "$key: $lines lines on stderr, expected 1: $msg"
+  [ -s "$SCRATCH/stdout" ] && fail "$key: wrote to stdout: $(head -c 200 "$SCRATCH/stdout")"
+  case "$msg" in
+    "drum_kokkos: error: "*) ;;
+    *) fail "$key: message does not start with 'drum_kokkos: error: ': $msg" ;;
+  esac
+  [[ "$msg" == *"$expect"* ]] || fail "$key: message does not name '$expect': $msg"
+  [ -z "$(ls -A "$dir")" ] || fail "$key: wrote into its folder: $(ls -A "$dir")"
+  [ "$(fixture_state)" = "$FX_STATE" ] || fail "$key: changed the fixture folder"
+  rm -rf "$dir"
+}
+
+# ---- the command line itself
+bad "--frobnicate" --frobnicate --out @OUT@
+bad "frob" frob
+bad "--omega" --omega
+bad "--omega" --omega 1 --omega 2 --out @OUT@
+bad "drum.fill" --set drum.fill --out @OUT@
+bad "--set =3" --set =3 --out @OUT@
+bad "--fill" --fill 0.3 scenes
+bad "--restart" --restart @FX@/nothing_here --out @OUT@
+bad "--restart" --restart @FX@ --out @OUT@
+
+# ---- scenes and keys
+bad "nope" --scene nope --out @OUT@
+bad "drum.radus" --set drum.radus=0.1 --out @OUT@
+bad "[wind]" --set wind.speed=3 --out @OUT@
+bad "missing.toml" --scene @FX@/missing.toml --out @OUT@
+bad "syntax.toml" --scene @FX@/syntax.toml --out @OUT@
+bad "radiuss" --scene @FX@/unknown_key.toml --out @OUT@
+bad "[wind]" --scene @FX@/unknown_section.toml --out @OUT@
+bad "grid.cells" --scene @FX@/wrong_type.toml --out @OUT@
+bad "drum.fill" --scene @FX@/nan_fill.toml --out @OUT@
+bad "species2.mu_2" --scene @FX@/bad_species.toml --out @OUT@
+bad "species2.d_p" --scene @FX@/half_species.toml --out @OUT@
+bad "time.revs" --scene @FX@/end_and_revs.toml --out @OUT@
+bad "folder.toml" --scene @FX@/folder.toml --out @OUT@
+
+# ---- types, NaN and infinities
+bad "fast" --omega fast --out @OUT@
+bad "grid.cells" --cells 1.5 --out @OUT@
+bad "grid.dim" --dim two --out @OUT@
+bad "drum.fill" --fill nan --out @OUT@
+bad "drum.omega" --omega inf --out @OUT@
+bad "drum.omega" --omega -inf --out @OUT@
+bad "output.pictures" --set output.pictures=maybe --out @OUT@
+bad "init.motion" --set init.motion=spinning --out @OUT@
+
+# ---- ranges and consistency
+bad "drum.radius" --set drum.radius=-0.1 --out @OUT@
+bad "drum.radius" --set drum.radius=0 --out @OUT@
+bad "drum.radius" --set drum.radius=12 --out @OUT@
+bad "drum.fill" --fill 0 --out @OUT@
+bad "drum.fill" --fill 1 --out @OUT@
+bad "drum.fill" --fill -0.1 --out @OUT@
+bad "material.mu_2" --set material.mu_2=0.3 --out @OUT@
+bad "material.mu_2" --set material.mu_2=0.39 --out @OUT@
+bad "material.mu_s" --set material.mu_s=0 --out @OUT@
+bad "material.d_p" --set material.d_p=0 --out @OUT@
+bad "material.d_p" --set material.d_p=-1e-3 --out @OUT@
+bad "material.d_p" --set material.d_p=0.5 --out @OUT@
+bad "material.rho_p" --set material.rho_p=1.0 --out @OUT@
+bad "material.phi" --set material.phi=0 --out @OUT@
+bad "material.eta_max" --set material.eta_max=-5 --out @OUT@
+bad "material.i0" --set material.i0=-0.2 --out @OUT@
+bad "air.eta" --set air.eta=0 --out @OUT@
+bad "grid.dim" --dim 4 --out @OUT@
+bad "grid.cells" --cells 2 --out @OUT@
+bad "grid.cells" --cells 100000 --out @OUT@
+bad "drum.length" --scene mix-colour --dim 3 --out @OUT@
+bad "time.co" --set time.co=0 --out @OUT@
+bad "time.co" --set time.co=1.5 --out @OUT@
+bad "time.dt_max" --set time.dt_max=0 --out @OUT@
+bad "time.end" --time 5 --revs 3 --out @OUT@
+bad "time.revs" --revs -2 --out @OUT@
+bad "time.end" --time 0 --out @OUT@
+bad "time.revs" --omega 0 --out @OUT@
+bad "solver.poisson_tol" --set solver.poisson_tol=-1e-8 --out @OUT@
+bad "solver.viscous_tol" --set solver.viscous_tol=-1 --out @OUT@
+bad "solver.picard" --set solver.picard=-3 --out @OUT@
+bad "output.snapshot_interval" --set output.snapshot_interval=0 --out @OUT@
+bad "drum.fill" --fill 1.2
+bad "material.mu_2" --scene santos --set material.mu_2=0.2
+
+# ---- output folder
+bad "$FX/file" --out @FX@/file/sub
+bad "$FX/file" --out @FX@/file
+bad "/proc/drum_out" --out /proc/drum_out/run
+
+# ---- sweep
+bad "1,,2" sweep --omega 1,,2 --fill 0.3 --out @OUT@
+bad "0:16:8:log" sweep --omega 0:16:8:log --fill 0.3 --out @OUT@
+bad "1:16" sweep --omega 1:16 --fill 0.3 --out @OUT@
+bad "drum.fill" sweep --omega 1.45 --fill 0.3:1.2:4 --out @OUT@
+bad "--jobs" sweep --omega 1.45 --fill 0.3 --jobs 0 --out @OUT@
+bad "--out" sweep --omega 1.45 --fill 0.3
+bad "--fill" sweep --omega 1.45 --out @OUT@
+bad "$FX/file" sweep --omega 1.45 --fill 0.3 --out @FX@/file/sub
+
+# ---- converge
+bad "nosuch" converge nosuch --out @OUT@
+bad "--cells" converge rest --cells 16,x --out @OUT@
+bad "--cells" converge rest --cells 16,2 --out @OUT@
+bad "--out" converge rest
+bad "--omega" converge rest --omega 1 --out @OUT@
+
+echo "bad_input: $n bad inputs checked" >&2
+[ "$n" -ge 40 ] || fail "only $n bad inputs, at least 40 are required"
+
+# ---- good inputs
+good() {
+  local dir="$SCRATCH/good"
+  mkdir -p "$dir"
+  (cd "$dir" && "$K" "$@" >"$SCRATCH/stdout" 2>"$SCRATCH/stderr")
+  local status=$?
+  [ "$status" -eq 0 ] || fail "$*: status $status, expected 0: $(cat "$SCRATCH/stderr")"
+  [ -s "$SCRATCH/stderr" ] && fail "$*: wrote to stderr: $(cat "$SCRATCH/stderr")"
+  [ -z "$(ls -A "$dir")" ] || fail "$*: wrote into its folder"
+  rm -rf "$dir"
+}
+good scenes
+for s in santos santos-low balmforth ding pohlman-long pohlman-short mix-colour mix-density mix-density-3d default; do
+  grep -q "^$s " "$SCRATCH/stdout" || fail "scenes does not list $s"
+done
+[ "$(wc -l <"$SCRATCH/stdout")" -ge 10 ] || fail "scenes lists fewer than 10 scenes"
+good --help
+grep -q "Usage" "$SCRATCH/stdout" || fail "--help prints no usage"
+good sweep --help
+grep -q -- "--jobs" "$SCRATCH/stdout" || fail "sweep --help does not show --jobs"
+good converge --help
+grep -q "CASE" "$SCRATCH/stdout" || fail "converge --help does not show CASE"
+
+# ---- the same one line from 2 ranks (rank 0 reports)
+if [ -n "${DRUM_MPIRUN:-}" ]; then
+  dir="$SCRATCH/mpi"
+  mkdir -p "$dir"
+  (cd "$dir" && $DRUM_MPIRUN -np 2 "$K" --fill 1.5 --out "$dir/out" >"$SCRATCH/stdout" 2>"$SCRATCH/stderr")
+  status=$?
+  [ "$status" -eq 2 ] || fail "mpirun -np 2 --fill 1.5: status $status, expected 2"
+  count=$(grep -c "drum_kokkos: error: drum.fill = 1.5" "$SCRATCH/stderr")
+  [ "$count" -eq 1 ] || fail "mpirun -np 2 --fill 1.5: the error line appears $count times"
+  [ -z "$(ls -A "$dir")" ] || fail "mpirun -np 2 --fill 1.5: wrote into its folder"
+fi
+
+if [ "$failures" -ne 0 ]; then
+  echo "bad_input: $failures failures" >&2
+  exit 1
+fi
+echo "bad_input: all passed" >&2

@@ -1,0 +1,1 @@
+drum_catch_test(unit_scene "[scene]" unit 1)
