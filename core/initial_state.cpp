@@ -13,6 +13,8 @@ Real fill_level(Real R, Real fill) {
   if (!(R > 0)) throw std::invalid_argument("fill_level: radius must be > 0");
   if (!(fill >= 0 && fill <= 1))
     throw std::invalid_argument("fill_level: fill = " + std::to_string(fill) + ", allowed: [0, 1]");
+  if (fill == 0) return -R;  // the fraction is flat at the ends: no root to bisect for
+  if (fill == 1) return R;
   // Fraction below t = d / R is monotone in t: bisect until the bracket
   // cannot shrink any more (adjacent doubles).
   Real lo = -1, hi = 1;
