@@ -56,40 +56,52 @@ fail() {
   failures=$((failures + 1))
 }
 
+# check_case N EXPECT ARG...: runs one case in its folder; failures go to
+# $SCRATCH/fail.N (cases run a few at a time: most of a case's time is the
+# MPI start-up, not CPU).
+check_case() {
+  local id="$1" expect="$2"
+  shift 2
+  local dir="$SCRATCH/case$id" key="$*" out="$SCRATCH/stdout.$id" err="$SCRATCH/stderr.$id"
+  # Own TMPDIR: concurrent singleton MPI starts race on Open MPI's session folder.
+  mkdir -p "$SCRATCH/tmp.$id"
+  (cd "$dir" && TMPDIR="$SCRATCH/tmp.$id" "$K" "$@" >"$out" 2>"$err")
+  local status=$? lines msg
+  lines=$(wc -l <"$err")
+  msg="$(cat "$err")"
+  {
+    [ "$status" -eq 2 ] || echo "FAIL [$id] $key: status $status, expected 2 (stderr: $msg)"
+    [ "$lines" -eq 1 ] || echo "FAIL [$id] $key: $lines lines on stderr, expected 1: $msg"
+    [ -s "$out" ] && echo "FAIL [$id] $key: wrote to stdout: $(head -c 200 "$out")"
+    case "$msg" in
+      "drum_kokkos: error: "*) ;;
+      *) echo "FAIL [$id] $key: message does not start with 'drum_kokkos: error: ': $msg" ;;
+    esac
+    [[ "$msg" == *"$expect"* ]] || echo "FAIL [$id] $key: message does not name '$expect': $msg"
+    [ -z "$(ls -A "$dir")" ] || echo "FAIL [$id] $key: wrote into its folder: $(ls -A "$dir")"
+  } >"$SCRATCH/fail.$id"
+  [ -n "${VERBOSE:-}" ] && echo "[$id] $msg" >&2
+  return 0
+}
+
 # bad EXPECT ARG...: ARGs may use @OUT@ (an output folder inside the case's
 # fresh folder) and @FX@ (the fixture folder).
 bad() {
   local expect="$1"
   shift
   n=$((n + 1))
-  local dir="$SCRATCH/case$n"
-  mkdir -p "$dir"
+  mkdir -p "$SCRATCH/case$n"
   local args=() a
   for a in "$@"; do
-    a="${a//@OUT@/$dir/out}"
+    a="${a//@OUT@/$SCRATCH/case$n/out}"
     a="${a//@FX@/$FX}"
     args+=("$a")
   done
-  local key="${args[*]}"
+  local key="$*"
   [ -n "${seen[$key]:-}" ] && fail "duplicate case: $key"
   seen[$key]=1
-  (cd "$dir" && "$K" "${args[@]}" >"$SCRATCH/stdout" 2>"$SCRATCH/stderr")
-  local status=$?
-  local lines
-  lines=$(wc -l <"$SCRATCH/stderr")
-  local msg
-  msg="$(cat "$SCRATCH/stderr")"
-  [ "$status" -eq 2 ] || fail "$key: status $status, expected 2 (stderr: $msg)"
-  [ "$lines" -eq 1 ] || fail "$key: $lines lines on stderr, expected 1: $msg"
-  [ -s "$SCRATCH/stdout" ] && fail "$key: wrote to stdout: $(head -c 200 "$SCRATCH/stdout")"
-  case "$msg" in
-    "drum_kokkos: error: "*) ;;
-    *) fail "$key: message does not start with 'drum_kokkos: error: ': $msg" ;;
-  esac
-  [[ "$msg" == *"$expect"* ]] || fail "$key: message does not name '$expect': $msg"
-  [ -z "$(ls -A "$dir")" ] || fail "$key: wrote into its folder: $(ls -A "$dir")"
-  [ "$(fixture_state)" = "$FX_STATE" ] || fail "$key: changed the fixture folder"
-  rm -rf "$dir"
+  while [ "$(jobs -rp | wc -l)" -ge 4 ]; do wait -n; done
+  check_case "$n" "$expect" "${args[@]}" &
 }
 
 # ---- the command line itself
@@ -186,6 +198,14 @@ bad "--cells" converge rest --cells 16,2 --out @OUT@
 bad "--out" converge rest
 bad "--omega" converge rest --omega 1 --out @OUT@
 
+wait
+for ((id = 1; id <= n; id++)); do
+  if [ -s "$SCRATCH/fail.$id" ]; then
+    cat "$SCRATCH/fail.$id" >&2
+    failures=$((failures + 1))
+  fi
+done
+[ "$(fixture_state)" = "$FX_STATE" ] || fail "a case changed the fixture folder"
 echo "bad_input: $n bad inputs checked" >&2
 [ "$n" -ge 40 ] || fail "only $n bad inputs, at least 40 are required"
 
