@@ -1,0 +1,5 @@
+drum_catch_test(unit_multigrid "[multigrid][unit]" unit 1)
+drum_catch_test(mpi_multigrid_np2 "[multigrid][mpi]" mpi 2)
+drum_catch_test(mpi_multigrid_np4 "[multigrid][mpi]" mpi 4)
+drum_catch_test(mpi_multigrid_np1 "[multigrid][mpi]" mpi 1)
+drum_catch_test(validation_multigrid "[multigrid][validation]" validation 1)
