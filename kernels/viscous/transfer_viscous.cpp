@@ -92,7 +92,7 @@ void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceFie
   }
 }
 
-void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const ViscousCoef& coarse) {
+void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const ViscousCoef& coarse, int eta_mean) {
   const Grid fg = t.fine, cg = t.coarse;
   const int dim = fg.dim;
   for (int f = 0; f < dim; ++f) {
@@ -126,16 +126,23 @@ void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const Visc
       base[a] = a < dim ? 2 * (C[a] - cg.ng[a]) + fg.ng[a] : C[a];
       nt[a] = a < dim ? 2 : 1;
     }
-    Real s_open = 0, s_all = 0;
+    Real s_open = 0, s_all = 0, s_inv = 0, v_max = 0;
     int n_open = 0, n_all = 0;
     for (int c = 0; c < nt[2]; ++c)
       for (int b = 0; b < nt[1]; ++b)
         for (int a = 0; a < nt[0]; ++a) {
           const Real v = ef(base[0] + a, base[1] + b, base[2] + c);
           s_all += v; ++n_all;
-          if (open_f(base[0] + a, base[1] + b, base[2] + c)) { s_open += v; ++n_open; }
+          if (open_f(base[0] + a, base[1] + b, base[2] + c)) {
+            s_open += v; ++n_open;
+            s_inv += v > 0 ? Real(1) / v : Real(1e300);
+            v_max = kmath::max(v_max, v);
+          }
         }
-    ec(I, J, K) = n_open > 0 ? s_open / n_open : s_all / n_all;
+    if (n_open == 0) ec(I, J, K) = s_all / n_all;
+    else if (eta_mean == 1) ec(I, J, K) = Real(n_open) / s_inv;
+    else if (eta_mean == 2) ec(I, J, K) = v_max;
+    else ec(I, J, K) = s_open / n_open;
   });
 }
 

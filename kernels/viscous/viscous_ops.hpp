@@ -1,7 +1,7 @@
 // Launches of the implicit viscous solve on one block of one level (no MPI:
 // the hierarchy in core/viscous/ exchanges halos between calls).
 //
-//   compute_edge_viscosity  eta_e = harmonic mean of the open cells (viscous_point.hpp)
+//   compute_edge_viscosity  eta_e = mean of the open cells (viscous_point.hpp)
 //   compute_inv_diag        1 / diag(A), from A applied to unit vectors
 //   residual                r = b - A x on the block's faces
 //   smooth_colour           Gauss-Seidel on one family and one colour,
@@ -38,7 +38,8 @@ void smooth_colour(const Grid& g, const ViscousCoef& c, const FaceField& x, cons
 void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceField& r, const ViscousCoef& coarse,
                        const FaceField& b);
 void prolong_add(const Transfer& t, const FaceField& x_coarse, const ViscousCoef& fine, const FaceField& x_fine);
-void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const ViscousCoef& coarse);
+// eta_mean: 0 arithmetic, 1 harmonic, 2 maximum of the open children.
+void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const ViscousCoef& coarse, int eta_mean = 0);
 
 // Vector kernels; sums run over the OWNED faces (cells() range per family,
 // each shared face counted once) and are local partial sums.

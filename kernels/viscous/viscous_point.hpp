@@ -15,13 +15,16 @@
 // (theta < 0) reads d = 0 (zero normal gradient). Inactive faces (centre
 // outside the fluid, on a wall, on the symmetry plane) hold u' = 0.
 //
-// Edge viscosity: the HARMONIC mean of the open cells around the edge. At
-// the granular free surface (eta jump 1e8) the shear stress, not the
-// velocity gradient, is continuous across a surface parallel to the flow;
-// the harmonic mean reproduces that (an air cell next to the edge makes it
-// air-like, so the bed keeps a stress-free surface), whereas the arithmetic
-// mean would give the first air layer ~eta_bed/2 and glue an h-thick skin
-// of air to the bed. Normal stresses use the cell's own eta, no averaging.
+// Edge viscosity: the mean of the open cells around the edge, arithmetic
+// by default, harmonic as an option (edge_mean). For the 1e8 jump at the
+// granular free surface the choice matters: the harmonic mean makes every
+// edge touching an air cell air-like, so the top cell row of the bed loses
+// its shear coupling to the rows below it and (measured, docs/viscous.md)
+// the multigrid needs 51 instead of 12 cycles at N = 64; the arithmetic
+// mean is the mixture rule of the cell viscosity (eta = alpha eta_g + (1 -
+// alpha) eta_air) and carries the shear stress on the bed's side, at the
+// price of an O(h) air skin moving with the bed - the order of the VoF
+// interface position itself. Normal stresses use the cell's own eta.
 #pragma once
 
 #include "core/kokkos_compat.hpp"
@@ -42,9 +45,11 @@ struct ViscousCoef {
   View4<Real> wall[3];      // wall distances per face and direction
   ScalarField rho_f[3];     // face density
   ScalarField eta_c;        // cell viscosity
-  ScalarField eta_e[3];     // edge viscosity (harmonic)
+  ScalarField eta_e[3];     // edge viscosity (mean of the open cells)
   IntField open_c;          // 1 where the cell carries fluid (kappa > 0)
   ScalarField inv_diag[3];  // 1 / diagonal of A (0 on inactive faces)
+  int edge_mean = 1;         // 1 arithmetic (default), 0 harmonic
+  Real cross_theta_min = 0;  // floor of theta in the cross differences (see shear_stress)
 };
 
 KOKKOS_INLINE_FUNCTION void shift(int a, int s, int& i, int& j, int& k) {
@@ -53,28 +58,45 @@ KOKKOS_INLINE_FUNCTION void shift(int a, int s, int& i, int& j, int& k) {
 
 // Difference quotient of family f along axis a between faces q - e_a and q.
 template <class X>
-KOKKOS_INLINE_FUNCTION Real face_diff(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k) {
+KOKKOS_INLINE_FUNCTION Real face_diff(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k,
+                                      Real th_min = 0) {
   int im = i, jm = j, km = k;
   shift(a, -1, im, jm, km);
   const bool ap = c.act[f](i, j, k) != 0, am = c.act[f](im, jm, km) != 0;
   if (ap && am) return (x(f, i, j, k) - x(f, im, jm, km)) / c.h;
   if (ap) {
     const Real th = c.wall[f](i, j, k, 2 * a);
-    return th < 0 ? Real(0) : x(f, i, j, k) / (th * c.h);
+    return th < 0 ? Real(0) : x(f, i, j, k) / (kmath::max(th, th_min) * c.h);
   }
   if (am) {
     const Real th = c.wall[f](im, jm, km, 2 * a + 1);
-    return th < 0 ? Real(0) : -x(f, im, jm, km) / (th * c.h);
+    return th < 0 ? Real(0) : -x(f, im, jm, km) / (kmath::max(th, th_min) * c.h);
   }
   return Real(0);
 }
 
-// Shear stress s_fa on the edge q (edge family 3 - f - a).
+// Shear stress s_fa on the edge q (edge family 3 - f - a) as seen by the
+// row of family f whose face lies on the side `inward` (+1 or -1) of q
+// along a. If both a-faces of the cross difference d_f u_a lie beyond the
+// wall, the cross difference is taken on the next edge inward (constant
+// extrapolation over h: an O(h) stress error, like the one-sided closure;
+// dropping it would be an O(1) stress error and a first-order solution).
 template <class X>
-KOKKOS_INLINE_FUNCTION Real shear_stress(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k) {
+KOKKOS_INLINE_FUNCTION Real shear_stress(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k,
+                                         int inward) {
   const Real eta = c.eta_e[3 - f - a](i, j, k);
   if (eta == Real(0)) return Real(0);
-  return eta * (face_diff(c, x, f, a, i, j, k) + face_diff(c, x, a, f, i, j, k));
+  int im = i, jm = j, km = k;
+  shift(f, -1, im, jm, km);
+  Real cross;
+  if (c.act[a](i, j, k) == 0 && c.act[a](im, jm, km) == 0) {
+    int ii = i, jj = j, kk = k;
+    shift(a, inward, ii, jj, kk);
+    cross = face_diff(c, x, a, f, ii, jj, kk, c.cross_theta_min);
+  } else {
+    cross = face_diff(c, x, a, f, i, j, k, c.cross_theta_min);
+  }
+  return eta * (face_diff(c, x, f, a, i, j, k) + cross);
 }
 
 // Normal stress s_ff in the cell c (between faces c and c + e_f).
@@ -95,7 +117,7 @@ KOKKOS_INLINE_FUNCTION Real viscous_force(const ViscousCoef& c, const X& x, int 
     if (a == f) continue;
     int ip = i, jp = j, kp = k;
     shift(a, 1, ip, jp, kp);
-    F += shear_stress(c, x, f, a, ip, jp, kp) - shear_stress(c, x, f, a, i, j, k);
+    F += shear_stress(c, x, f, a, ip, jp, kp, -1) - shear_stress(c, x, f, a, i, j, k, +1);
   }
   return F / c.h;
 }
@@ -121,8 +143,8 @@ struct UnitAccess {
   }
 };
 
-// Harmonic mean of the open cells around edge (i,j,k) of family e; 0 if a
-// neighbour has eta = 0 (no strength) or if no cell is open.
+// Mean (arithmetic or harmonic, c.edge_mean) of the open cells around edge
+// (i,j,k) of family e; harmonic: 0 if a neighbour has eta = 0; 0 if no cell is open.
 KOKKOS_INLINE_FUNCTION Real edge_viscosity(const ViscousCoef& c, int e, int i, int j, int k) {
   const int a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
   const int nb = (b < c.dim) ? 2 : 1;
@@ -135,10 +157,12 @@ KOKKOS_INLINE_FUNCTION Real edge_viscosity(const ViscousCoef& c, int e, int i, i
       if (nb == 2) shift(b, -sb, ii, jj, kk);
       if (c.open_c(ii, jj, kk) == 0) continue;
       const Real eta = c.eta_c(ii, jj, kk);
+      ++n;
+      if (c.edge_mean == 1) { inv += eta; continue; }
       if (!(eta > Real(0))) return Real(0);
       inv += Real(1) / eta;
-      ++n;
     }
+  if (c.edge_mean == 1) return n > 0 ? inv / Real(n) : Real(0);
   return n > 0 ? Real(n) / inv : Real(0);
 }
 

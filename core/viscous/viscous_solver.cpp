@@ -1,0 +1,301 @@
+// Hierarchy, V-cycle and FGMRES of the implicit viscous solve (viscous_solver.hpp).
+#include "core/viscous/viscous_solver.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/par_for.hpp"
+
+namespace drum::viscous {
+
+namespace {
+
+ViscousCoef allocate_coef(const Grid& g) {
+  ViscousCoef c;
+  c.eta_c = ScalarField("viscous::eta_c", g.extent(0), g.extent(1), g.extent(2));
+  for (int f = 0; f < g.dim; ++f) {
+    c.rho_f[f] = make_face_field(g, f, "viscous::rho_f");
+    c.inv_diag[f] = make_face_field(g, f, "viscous::inv_diag");
+  }
+  for (int e = (g.dim == 3 ? 0 : 2); e < 3; ++e) {
+    int n[3];
+    for (int a = 0; a < 3; ++a) n[a] = g.extent(a) + ((a != e && a < g.dim) ? 1 : 0);
+    c.eta_e[e] = ScalarField("viscous::eta_e", n[0], n[1], n[2]);
+  }
+  return c;
+}
+
+// The coarse block of g (factor 2 per axis, one ghost layer), or false when
+// this block cannot be coarsened.
+bool coarsen_grid(const Grid& g, int min_coarse, Grid& c) {
+  c = g;
+  for (int a = 0; a < g.dim; ++a) {
+    if (g.n[a] % 2 != 0 || g.offset[a] % 2 != 0 || g.n_global[a] % 2 != 0) return false;
+    if (g.n[a] / 2 < 2 || g.n_global[a] / 2 < min_coarse) return false;
+    c.n[a] = g.n[a] / 2;
+    c.offset[a] = g.offset[a] / 2;
+    c.n_global[a] = g.n_global[a] / 2;
+    c.ng[a] = 1;
+  }
+  c.h = 2 * g.h;
+  return true;
+}
+
+// x' = u - u_rig and b' = rhs - (rho/dt) u_rig on unknown faces, 0 elsewhere.
+void deviation(const Grid& g, const ViscousCoef& c, const FaceField& u, const FaceField& rhs, const FaceField& urig,
+               const FaceField& x, const FaceField& b) {
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField uf = u[f], rf = rhs[f], wf = urig[f], xf = x[f], bf = b[f], rho = c.rho_f[f];
+    const IntField act = c.act[f];
+    const Real inv_dt = c.inv_dt;
+    par_for("viscous::deviation", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      const bool on = act(i, j, k) != 0;
+      xf(i, j, k) = on ? uf(i, j, k) - wf(i, j, k) : Real(0);
+      bf(i, j, k) = on ? rf(i, j, k) - rho(i, j, k) * inv_dt * wf(i, j, k) : Real(0);
+    });
+  }
+}
+
+}  // namespace
+
+ViscousSolver::ViscousSolver(const Decomposition& dec, const ViscousDomain& dom, ViscousOptions opt)
+    : dec_(dec), dom_(dom), opt_(opt) {
+  check_domain(dom, dec);
+  Grid g = dec.local_grid();
+  for (;;) {
+    Level L;
+    L.g = g;
+    L.c = allocate_coef(g);
+    build_walls(g, dom, L.c);
+    L.c.edge_mean = opt_.edge_mean;
+    L.x = FaceField(g, "viscous::x");
+    L.b = FaceField(g, "viscous::b");
+    L.r = FaceField(g, "viscous::r");
+    lv_.push_back(L);
+    Grid c;
+    const long ok = coarsen_grid(g, opt_.min_coarse, c) ? 1 : 0;
+    if (dec.min(ok) == 0) break;
+    g = c;
+  }
+  const Grid& g0 = lv_[0].g;
+  urig_ = FaceField(g0, "viscous::u_rig");
+  rigid_motion(g0, dom, urig_);
+  xk_ = FaceField(g0, "viscous::xk");
+  bk_ = FaceField(g0, "viscous::bk");
+  rk_ = FaceField(g0, "viscous::rk");
+  w_ = FaceField(g0, "viscous::w");
+  long n = 0;
+  for (int f = 0; f < g0.dim; ++f) {
+    const IntField act = lv_[0].c.act[f];
+    n += long(par_sum("viscous::count", g0.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      return Real(act(i, j, k));
+    }));
+  }
+  unknowns_ = dec.sum(n);
+}
+
+void ViscousSolver::exchange(const FaceField& x, const Grid& g) const {
+  for (int f = 0; f < g.dim; ++f) dec_.exchange(x[f], g, f);
+}
+
+void ViscousSolver::update(const FaceField& rho_f, const ScalarField& eta) {
+  Level& L0 = lv_[0];
+  for (int f = 0; f < L0.g.dim; ++f) {
+    Kokkos::deep_copy(L0.c.rho_f[f], rho_f[f]);
+    dec_.exchange(L0.c.rho_f[f], L0.g, f);
+  }
+  Kokkos::deep_copy(L0.c.eta_c, eta);
+  dec_.exchange(L0.c.eta_c, L0.g, -1);
+  compute_edge_viscosity(L0.g, L0.c);
+  for (size_t l = 1; l < lv_.size(); ++l) {
+    Level& F = lv_[l - 1];
+    Level& C = lv_[l];
+    coarsen_coefficients(Transfer{F.g, C.g}, F.c, C.c, opt_.eta_coarsening);
+    for (int f = 0; f < C.g.dim; ++f) dec_.exchange(C.c.rho_f[f], C.g, f);
+    dec_.exchange(C.c.eta_c, C.g, -1);
+    compute_edge_viscosity(C.g, C.c);
+  }
+  updated_ = true;
+}
+
+void ViscousSolver::set_dt(Real dt) {
+  if (!updated_) throw std::logic_error("viscous: update() must come before solve()");
+  if (!(dt > 0)) throw std::invalid_argument("viscous: dt must be > 0");
+  for (auto& L : lv_) {
+    L.c.inv_dt = 1 / dt;
+    compute_inv_diag(L.g, L.c);
+  }
+}
+
+void ViscousSolver::sweep(int l, bool forward) {
+  Level& L = lv_[l];
+  const int dim = L.g.dim;
+  for (int n = 0; n < dim; ++n) {
+    const int f = forward ? n : dim - 1 - n;
+    for (int s = 0; s < 2; ++s) {
+      smooth_colour(L.g, L.c, L.x, L.b, f, forward ? s : 1 - s);
+      dec_.exchange(L.x[f], L.g, f);
+    }
+  }
+}
+
+void ViscousSolver::vcycle(int l) {
+  Level& L = lv_[l];
+  if (l + 1 == levels()) {
+    for (int s = 0; s < opt_.coarse_sweeps; ++s) { sweep(l, true); sweep(l, false); }
+    return;
+  }
+  for (int s = 0; s < opt_.pre_sweeps; ++s) sweep(l, true);
+  residual(L.g, L.c, L.x, L.b, L.r);
+  exchange(L.r, L.g);
+  Level& C = lv_[l + 1];
+  const Transfer t{L.g, C.g};
+  restrict_residual(t, L.c, L.r, C.c, C.b);
+  set_zero(C.g, C.x);
+  for (int q = 0; q < (l + 2 == levels() ? 1 : opt_.gamma); ++q) vcycle(l + 1);
+  prolong_add(t, C.x, L.c, L.x);
+  exchange(L.x, L.g);
+  for (int s = 0; s < opt_.post_sweeps; ++s) sweep(l, false);
+}
+
+void ViscousSolver::precondition(const FaceField& v, const FaceField& z) {
+  Level& L = lv_[0];
+  axpby(L.g, 1, v, 0, L.b);
+  set_zero(L.g, L.x);
+  vcycle(0);
+  axpby(L.g, 1, L.x, 0, z);
+}
+
+Real ViscousSolver::norm(const FaceField& x) const { return std::sqrt(dec_.sum(dot(lv_[0].g, x, x))); }
+
+void ViscousSolver::to_deviation(const FaceField& u, const FaceField& rhs) {
+  const Grid& g = lv_[0].g;
+  deviation(g, lv_[0].c, u, rhs, urig_, xk_, bk_);
+  exchange(xk_, g);
+}
+
+// One FGMRES cycle from xk_ (residual rk_ on entry), at most max_it
+// iterations; returns the residual norm estimate, counts iterations in it.
+Real ViscousSolver::fgmres_cycle(Real tol_abs, int max_it, int& it) {
+  const Grid& g = lv_[0].g;
+  const int m = max_it;
+  while (int(V_.size()) < m + 1) V_.emplace_back(g, "viscous::V");
+  while (int(Z_.size()) < m) Z_.emplace_back(g, "viscous::Z");
+  std::vector<Real> H((m + 1) * m, 0), cs(m, 0), sn(m, 0), s(m + 1, 0);
+  const Real beta = norm(rk_);
+  if (beta <= tol_abs) return beta;
+  for (int f = 0; f < g.dim; ++f) Kokkos::deep_copy(V_[0][f], Real(0));
+  axpby(g, 1 / beta, rk_, 0, V_[0]);
+  s[0] = beta;
+  int j = 0;
+  Real res = beta;
+  for (; j < m && res > tol_abs; ++j) {
+    precondition(V_[j], Z_[j]);
+    apply(g, lv_[0].c, Z_[j], w_);
+    for (int i = 0; i <= j; ++i) {
+      const Real hij = dec_.sum(dot(g, w_, V_[i]));
+      H[i + j * (m + 1)] = hij;
+      axpby(g, -hij, V_[i], 1, w_);
+    }
+    const Real hn = norm(w_);
+    H[j + 1 + j * (m + 1)] = hn;
+    if (hn > 0) axpby(g, 1 / hn, w_, 0, V_[j + 1]);
+    for (int i = 0; i < j; ++i) {  // apply the earlier rotations to column j
+      const Real a = H[i + j * (m + 1)], b = H[i + 1 + j * (m + 1)];
+      H[i + j * (m + 1)] = cs[i] * a + sn[i] * b;
+      H[i + 1 + j * (m + 1)] = -sn[i] * a + cs[i] * b;
+    }
+    const Real a = H[j + j * (m + 1)], b = H[j + 1 + j * (m + 1)];
+    const Real rr = std::hypot(a, b);
+    cs[j] = rr > 0 ? a / rr : 1;
+    sn[j] = rr > 0 ? b / rr : 0;
+    H[j + j * (m + 1)] = rr;
+    H[j + 1 + j * (m + 1)] = 0;
+    s[j + 1] = -sn[j] * s[j];
+    s[j] = cs[j] * s[j];
+    res = std::fabs(s[j + 1]);
+    ++it;
+  }
+  std::vector<Real> y(j, 0);  // back substitution H y = s
+  for (int i = j - 1; i >= 0; --i) {
+    Real v = s[i];
+    for (int q = i + 1; q < j; ++q) v -= H[i + q * (m + 1)] * y[q];
+    y[i] = H[i + i * (m + 1)] != 0 ? v / H[i + i * (m + 1)] : 0;
+  }
+  for (int i = 0; i < j; ++i) axpby(g, y[i], Z_[i], 1, xk_);
+  exchange(xk_, g);
+  residual(g, lv_[0].c, xk_, bk_, rk_);
+  return norm(rk_);
+}
+
+SolveStats ViscousSolver::solve(FaceField& u, const FaceField& rhs, Real dt, Real tol, int max_cycles) {
+  ScopedRegion region("viscous::solve");
+  set_dt(dt);
+  const Grid& g = lv_[0].g;
+  to_deviation(u, rhs);
+  Real scale = 0;
+  {
+    FaceField& tmp = w_;
+    for (int f = 0; f < g.dim; ++f) {
+      const ScalarField rf = rhs[f], tf = tmp[f];
+      const IntField act = lv_[0].c.act[f];
+      par_for("viscous::rhs_mask", g.all_faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+        tf(i, j, k) = act(i, j, k) ? rf(i, j, k) : Real(0);
+      });
+    }
+    scale = norm(tmp);
+  }
+  if (!(scale > 0)) scale = 1;
+  residual(g, lv_[0].c, xk_, bk_, rk_);
+  SolveStats st;
+  Real res = norm(rk_);
+  st.initial_residual = res / scale;
+  while (res / scale > tol && st.iterations < max_cycles) {
+    const int m = std::min(opt_.restart, max_cycles - st.iterations);
+    res = fgmres_cycle(tol * scale, m, st.iterations);
+  }
+  st.final_residual = res / scale;
+  st.converged = st.final_residual <= tol;
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField uf = u[f], xf = xk_[f], wf = urig_[f];
+    par_for("viscous::from_deviation", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      uf(i, j, k) = xf(i, j, k) + wf(i, j, k);
+    });
+    dec_.exchange(u[f], g, f);
+  }
+  return st;
+}
+
+void ViscousSolver::viscous_force(const FaceField& u, FaceField& force) {
+  const Grid& g = lv_[0].g;
+  const Real saved = lv_[0].c.inv_dt;
+  lv_[0].c.inv_dt = 0;
+  to_deviation(u, u);
+  apply(g, lv_[0].c, xk_, force);
+  lv_[0].c.inv_dt = saved;
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField ff = force[f];
+    const IntField act = lv_[0].c.act[f];
+    par_for("viscous::force_sign", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      ff(i, j, k) = act(i, j, k) ? -ff(i, j, k) : Real(0);
+    });
+  }
+}
+
+Real ViscousSolver::relative_residual(const FaceField& u, const FaceField& rhs, Real dt) {
+  set_dt(dt);
+  const Grid& g = lv_[0].g;
+  to_deviation(u, rhs);
+  residual(g, lv_[0].c, xk_, bk_, rk_);
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField rf = rhs[f], tf = w_[f];
+    const IntField act = lv_[0].c.act[f];
+    par_for("viscous::rhs_mask", g.all_faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      tf(i, j, k) = act(i, j, k) ? rf(i, j, k) : Real(0);
+    });
+  }
+  const Real scale = norm(w_);
+  return norm(rk_) / (scale > 0 ? scale : 1);
+}
+
+}  // namespace drum::viscous

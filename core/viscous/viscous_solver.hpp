@@ -1,0 +1,93 @@
+// The implicit viscous solve of the time step (DESIGN.md §2 step 4):
+//
+//   (rho_f / dt) u - div(2 eta D(u)) = rhs   on the x, y (z) faces,
+//   u = Omega x r on the no-slip walls (drum, 3D end wall), symmetry/free-slip
+//   and periodic box sides (stencils and closures in kernels/viscous/).
+//
+// Solved for the deviation u' = u - Omega x r (D(Omega x r) = 0, so a rigid
+// rotation is an exact solution whatever eta) by FGMRES, right-preconditioned
+// with one geometric multigrid V-cycle per iteration: levels coarsened by 2
+// while every block allows it, coefficients rediscretised on every level
+// (rho_f and eta averaged, edge eta re-averaged, the wall distances of the
+// coarse grid itself), symmetric red-black Gauss-Seidel by face family.
+// Build once per geometry, update() when rho_f or eta change, solve() every
+// step; every solve returns its statistics. The relative residual is
+// ||rhs - A u||_2 / ||rhs||_2 over the unknown faces (absolute if rhs = 0).
+#pragma once
+
+#include <vector>
+
+#include "core/decomposition.hpp"
+#include "core/viscous/viscous_walls.hpp"
+#include "kernels/viscous/viscous_ops.hpp"
+
+namespace drum::viscous {
+
+struct SolveStats {
+  int iterations = 0;  // FGMRES iterations = V-cycles
+  Real initial_residual = 0, final_residual = 0;  // relative, recomputed from A
+  bool converged = false;
+};
+
+struct ViscousOptions {
+  int pre_sweeps = 3, post_sweeps = 3;
+  int coarse_sweeps = 40;  // symmetric sweeps on the coarsest level
+  int min_coarse = 4;      // coarsest level has at least this many cells per axis
+  int restart = 30;        // FGMRES restart length
+  int gamma = 1;           // 1 V-cycle, 2 W-cycle
+  int eta_coarsening = 0;  // coarse cell eta: 0 arithmetic, 1 harmonic, 2 max of the children
+  int edge_mean = 1;       // edge eta: 1 arithmetic (default, docs/viscous.md), 0 harmonic
+};
+
+class ViscousSolver {
+ public:
+  ViscousSolver(const Decomposition& dec, const ViscousDomain& dom, ViscousOptions opt = {});
+
+  // rho_f on the faces, eta at the cell centres of the local grid (ghosts are
+  // exchanged here); coarse levels follow.
+  void update(const FaceField& rho_f, const ScalarField& eta);
+  // Solves in place; u is the initial guess on entry. Faces that are not
+  // unknowns come back as the wall motion Omega x r; ghosts are exchanged.
+  SolveStats solve(FaceField& u, const FaceField& rhs, Real dt, Real tol, int max_cycles);
+
+  // div(2 eta D(u)) on the unknown faces (0 elsewhere), walls included.
+  void viscous_force(const FaceField& u, FaceField& force);
+  // ||rhs - A u|| / ||rhs|| computed afresh (for checks).
+  Real relative_residual(const FaceField& u, const FaceField& rhs, Real dt);
+
+  // Floor of theta in the cross differences on every level (0 = the exact
+  // one-sided wall difference).
+  void set_cross_theta_min(Real t) { for (auto& L : lv_) L.c.cross_theta_min = t; }
+
+  int levels() const { return int(lv_.size()); }
+  const Grid& grid(int l) const { return lv_[l].g; }
+  const ViscousCoef& coef(int l) const { return lv_[l].c; }
+  const FaceField& wall_motion() const { return urig_; }
+  long unknowns() const { return unknowns_; }  // global count of unknown faces
+
+ private:
+  struct Level {
+    Grid g;
+    ViscousCoef c;
+    FaceField x, b, r;
+  };
+  const Decomposition& dec_;
+  ViscousDomain dom_;
+  ViscousOptions opt_;
+  std::vector<Level> lv_;
+  FaceField urig_, xk_, bk_, rk_, w_;
+  std::vector<FaceField> V_, Z_;
+  long unknowns_ = 0;
+  bool updated_ = false;
+
+  void exchange(const FaceField& x, const Grid& g) const;
+  void sweep(int l, bool forward);
+  void vcycle(int l);
+  void precondition(const FaceField& v, const FaceField& z);
+  void set_dt(Real dt);
+  Real norm(const FaceField& x) const;
+  void to_deviation(const FaceField& u, const FaceField& rhs);
+  Real fgmres_cycle(Real tol_abs, int max_it, int& it);
+};
+
+}  // namespace drum::viscous

@@ -1,0 +1,112 @@
+// Implicit viscous solve: cycle counts of the santos drum with a sharp
+// granular free surface (eta 1550 / 1.8e-5, dt 0.01), rigid rotation as an
+// exact solution, and identical results on 1 and 2 ranks.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+
+#include "tests/viscous/viscous_test_util.hpp"
+
+using namespace drum;
+using namespace drum::viscous;
+using namespace drum::viscous::test;
+
+namespace {
+
+// One implicit step of the drum bed from u^n = Omega x r under gravity
+// (no pressure): rhs = rho_f u^n / dt + rho_f g.
+SolveStats bed_step(const Decomposition& dec, int dim, const BedProblem& p, FaceField& u, int max_cycles = 30,
+                    ViscousSolver** keep = nullptr) {
+  (void)keep;
+  const Grid& g = dec.local_grid();
+  ViscousSolver s(dec, drum_domain(p.R, p.omega));
+  FaceField rho_f(g, "rho_f"), rhs(g, "rhs");
+  ScalarField eta("eta", g.extent(0), g.extent(1), g.extent(2));
+  bed_coefficients(g, p, rho_f, eta);
+  s.update(rho_f, eta);
+  fill_faces(g, u, [&](int f, Real x, Real y, Real) { return f == 0 ? -p.omega * y : (f == 1 ? p.omega * x : 0.0); });
+  fill_faces(g, rhs, [&](int f, Real x, Real y, Real) {
+    const Real yf = fill_level(p.R, p.fill);
+    Real rho = y < yf ? p.rho_bed : p.rho_air;
+    if (f == 1) rho = 0.5 * ((y - g.h / 2 < yf ? p.rho_bed : p.rho_air) + (y + g.h / 2 < yf ? p.rho_bed : p.rho_air));
+    const Real un = f == 0 ? -p.omega * y : (f == 1 ? p.omega * x : 0.0);
+    return rho * un / p.dt + (f == 1 ? -9.81 * rho : 0.0);
+  });
+  const SolveStats st = s.solve(u, rhs, p.dt, 1e-8, max_cycles);
+  const Real check = s.relative_residual(u, rhs, p.dt);
+  if (dec.rank() == 0)
+    std::printf("viscous bed dim=%d N=%d levels=%d unknowns=%ld: iterations=%d r0=%.3e r=%.3e check=%.3e\n", dim,
+                dec.global_grid().n_global[0], s.levels(), s.unknowns(), st.iterations, st.initial_residual,
+                st.final_residual, check);
+  REQUIRE(check <= 1.01e-8);
+  return st;
+}
+
+}  // namespace
+
+TEST_CASE("viscous: santos bed converges in <= 15 cycles, 2D N = 64, 128", "[viscous][unit]") {
+  BedProblem p;
+  for (int N : {64, 128}) {
+    auto dec = drum_decomposition(MPI_COMM_WORLD, 2, N, p.R);
+    FaceField u(dec->local_grid(), "u");
+    const SolveStats st = bed_step(*dec, 2, p, u);
+    REQUIRE(st.converged);
+    REQUIRE(st.iterations <= 15);
+  }
+}
+
+TEST_CASE("viscous: santos bed converges in <= 15 cycles, 3D N = 32", "[viscous][unit]") {
+  BedProblem p;
+  auto dec = drum_decomposition(MPI_COMM_WORLD, 3, 32, p.R, 16);
+  FaceField u(dec->local_grid(), "u");
+  const SolveStats st = bed_step(*dec, 3, p, u);
+  REQUIRE(st.converged);
+  REQUIRE(st.iterations <= 15);
+}
+
+TEST_CASE("viscous: santos bed cycle counts at N = 256, 512 (2D), 64, 96 (3D)", "[viscous][verification]") {
+  BedProblem p;
+  for (int N : {256, 512}) {
+    auto dec = drum_decomposition(MPI_COMM_WORLD, 2, N, p.R);
+    FaceField u(dec->local_grid(), "u");
+    const SolveStats st = bed_step(*dec, 2, p, u, 60);
+    CHECK(st.converged);
+    CHECK(st.iterations <= 15);
+  }
+  for (int N : {64, 96}) {
+    auto dec = drum_decomposition(MPI_COMM_WORLD, 3, N, p.R, N / 2);
+    FaceField u(dec->local_grid(), "u");
+    const SolveStats st = bed_step(*dec, 3, p, u, 60);
+    CHECK(st.converged);
+    CHECK(st.iterations <= 15);
+  }
+}
+
+TEST_CASE("viscous: 1 and 2 ranks give the same solution", "[viscous][mpi]") {
+  BedProblem p;
+  const int N = 64;
+  auto par = drum_decomposition(MPI_COMM_WORLD, 2, N, p.R);
+  auto ser = drum_decomposition(MPI_COMM_SELF, 2, N, p.R);
+  FaceField up(par->local_grid(), "u_par"), us(ser->local_grid(), "u_ser");
+  const SolveStats sp = bed_step(*par, 2, p, up);
+  const SolveStats ss = bed_step(*ser, 2, p, us);
+  REQUIRE(sp.iterations == ss.iterations);
+  const Grid& gp = par->local_grid();
+  const Grid& gs = ser->local_grid();
+  Real diff = 0, scale = 0;
+  for (int f = 0; f < 2; ++f) {
+    auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), up[f]);
+    auto b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), us[f]);
+    const Range3 r = gp.faces(f);
+    for (int j = r.lo[1]; j < r.hi[1]; ++j)
+      for (int i = r.lo[0]; i < r.hi[0]; ++i) {
+        const int is = gp.global_index(0, i) + gs.ng[0], js = gp.global_index(1, j) + gs.ng[1];
+        diff = std::max(diff, std::fabs(a(i, j, 0) - b(is, js, 0)));
+        scale = std::max(scale, std::fabs(b(is, js, 0)));
+      }
+  }
+  diff = par->max(diff);
+  scale = par->max(scale);
+  if (par->rank() == 0) std::printf("viscous ranks=%d: max |u_par - u_ser| = %.3e (max |u| %.3e)\n", par->size(), diff, scale);
+  REQUIRE(diff <= 1e-10 * scale);
+}
