@@ -49,6 +49,22 @@ void for_each_global(const Grid& g, const Range3& box, int centring, F&& f) {
         f(pos, g.global_index(0, i) + ex * (g.global_index(1, j) + ey * long(g.global_index(2, k))));
 }
 
+// Counts and displacements of every rank's part, computed on every rank
+// (block_grid needs no communication), so that a size problem throws on all
+// ranks alike instead of leaving some of them inside the collective.
+long part_layout(const Decomposition& d, int centring, bool with_last, std::vector<int>& counts, std::vector<int>& displs, const char* who) {
+  counts.resize(d.size());
+  displs.resize(d.size());
+  long total = 0;
+  for (int r = 0; r < d.size(); ++r) {
+    counts[r] = checked_int(owned_box(d.block_grid(r), centring, with_last).size(), who);
+    displs[r] = checked_int(total, who);
+    total += counts[r];
+  }
+  checked_int(total, who);
+  return total;
+}
+
 }  // namespace
 
 long global_array_size(const Grid& global, int centring) {
@@ -67,19 +83,9 @@ std::vector<Real> gather_global(const Decomposition& d, ScalarField f, int centr
 
   const bool is_root = d.rank() == root;
   std::vector<int> counts, displs;
-  std::vector<Real> packed;
-  if (is_root) {
-    counts.resize(d.size());
-    displs.resize(d.size());
-    long total = 0;
-    for (int r = 0; r < d.size(); ++r) {
-      counts[r] = int(owned_box(d.block_grid(r), centring, false).size());
-      displs[r] = checked_int(total, "gather_global");
-      total += counts[r];
-    }
-    if (total != global_array_size(d.global_grid(), centring)) throw std::logic_error("gather_global: blocks do not tile the global array");
-    packed.resize(total);
-  }
+  const long total = part_layout(d, centring, false, counts, displs, "gather_global");
+  if (total != global_array_size(d.global_grid(), centring)) throw std::logic_error("gather_global: blocks do not tile the global array");
+  std::vector<Real> packed(is_root ? total : 0);
   MPI_Gatherv(buf_h.data(), count, MPI_DOUBLE, packed.data(), counts.data(), displs.data(), MPI_DOUBLE, root, d.comm());
   if (!is_root) return {};
   std::vector<Real> out(packed.size());
@@ -102,15 +108,8 @@ void scatter_global(const Decomposition& d, const std::vector<Real>& global, Sca
   if (n_root != global_array_size(d.global_grid(), centring))
     throw std::invalid_argument("scatter_global: global array has " + std::to_string(n_root) + " values, the grid needs " +
                                 std::to_string(global_array_size(d.global_grid(), centring)));
+  const long total = part_layout(d, centring, true, counts, displs, "scatter_global");
   if (is_root) {
-    counts.resize(d.size());
-    displs.resize(d.size());
-    long total = 0;
-    for (int r = 0; r < d.size(); ++r) {
-      counts[r] = int(owned_box(d.block_grid(r), centring, true).size());
-      displs[r] = checked_int(total, "scatter_global");
-      total += counts[r];
-    }
     packed.resize(total);
     for (int r = 0; r < d.size(); ++r) {
       const Grid g = d.block_grid(r);

@@ -148,3 +148,47 @@ TEST_CASE("halo exchange rejects fields that do not match the block", "[decompos
   REQUIRE_THROWS_AS(d.exchange(wrong, -1), std::invalid_argument);
   REQUIRE_NOTHROW(d.exchange(cell, -1));
 }
+
+namespace {
+
+// The block grid of the same block coarsened by 2 (a multigrid level):
+// same neighbours, half the cells, offsets and global size.
+Grid coarsened(const Grid& g) {
+  Grid c = g;
+  for (int a = 0; a < g.dim; ++a) {
+    c.n[a] = g.n[a] / 2;
+    c.offset[a] = g.offset[a] / 2;
+    c.n_global[a] = g.n_global[a] / 2;
+  }
+  c.h = 2 * g.h;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("halo exchange on a coarsened block grid of the same decomposition", "[decomposition][halo][mpi]") {
+  for (int dim : {2, 3}) {
+    // 24 x 16 x 8 splits into blocks divisible by 4 on 1, 2, 3 and 4 ranks.
+    Decomposition d(MPI_COMM_WORLD, make_global_grid(dim, {{24, 16, 8}}, 0.1, {{0, 0, 0}}, 1), {{1, 0, 1}});
+    Grid g = d.local_grid();
+    for (int a = 0; a < dim; ++a) REQUIRE(d.local_grid().n[a] % 4 == 0);  // the test's own premise
+    for (int level = 0; level < 2; ++level) {
+      g = coarsened(g);
+      long bad = 0;
+      std::string first;
+      for (int centring = -1; centring < dim; ++centring) {
+        ScalarField f = make_field(g, centring);
+        fill_owned(g, centring, f);
+        d.exchange(f, g, centring);
+        bad += count_wrong(g, d.periodic(), centring, f, first);
+      }
+      INFO("dim " << dim << " level " << level + 1 << ": " << first);
+      REQUIRE(test::comm_sum(MPI_COMM_WORLD, bad) == 0);
+    }
+    // A level thinner than its ghosts cannot be exchanged.
+    Grid thin = d.local_grid();
+    thin.ng[0] = thin.n[0] + 1;
+    ScalarField f = make_cell_field(thin, "thin");
+    REQUIRE_THROWS_AS(d.exchange(f, thin, -1), std::invalid_argument);
+  }
+}
