@@ -3,7 +3,13 @@
 // kind of bad value is an InputError naming the key.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "core/scene/scene.hpp"
@@ -223,4 +229,25 @@ TEST_CASE("canonical_toml round-trips every scene exactly", "[scene][unit]") {
   // The dump distinguishes scenes that differ in one bit of one value.
   CHECK(load("santos", {{"material.mu_2", "0.55"}}).canonical_toml() !=
         load("santos", {{"material.mu_2", "0.5500000000000001"}}).canonical_toml());
+}
+
+TEST_CASE("DRUM_SCENE_DIR overrides where built-in scenes are found", "[scene][unit]") {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("drum_scene_dir_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string base = load("default").canonical_toml();
+  std::ofstream(d / "custom.toml") << "name = \"custom\"\n" << base.substr(base.find('\n') + 1);
+  ::setenv("DRUM_SCENE_DIR", d.c_str(), 1);
+  const auto search = drum::scene_search_dirs(DRUM_SCENE_DIR);
+  ::unsetenv("DRUM_SCENE_DIR");
+  REQUIRE(search.front() == d.string());
+  CHECK(search.back() == DRUM_SCENE_DIR);  // the build's folder stays the last resort
+  CHECK(drum::builtin_scene_names(search) == std::vector<std::string>{"custom"});
+  CHECK(drum::load_scene("custom", {}, search).grid.cells == 64);
+  CHECK(drum::load_scene("santos", {}, search).name == "santos");  // found further down the path
+  // A broken file among the built-in scenes is reported by name.
+  std::ofstream(d / "broken.toml") << "[drum]\nradius = 0.1\n";
+  CHECK_THROWS_WITH(drum::builtin_scenes(search), Catch::Contains("broken.toml") && Catch::Contains("missing"));
+  fs::remove_all(d);
 }
