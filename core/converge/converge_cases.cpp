@@ -7,7 +7,7 @@
 namespace drum {
 
 // Declarations of the case factories (defined in case_<name>.cpp).
-// ConvergeCase make_poisson_mms_case();
+ConvergeCase make_poisson_mms_case();
 ConvergeCase make_vortex_case();
 ConvergeCase make_basilisk_rotate_case();
 ConvergeCase make_basilisk_reversed_case();
@@ -15,7 +15,7 @@ ConvergeCase make_basilisk_reversed_case();
 const std::vector<ConvergeCase>& converge_cases() {
   static const std::vector<ConvergeCase> cases = [] {
     std::vector<ConvergeCase> v;
-    // v.push_back(make_poisson_mms_case());
+    v.push_back(make_poisson_mms_case());
     v.push_back(make_vortex_case());
     v.push_back(make_basilisk_rotate_case());
     v.push_back(make_basilisk_reversed_case());
