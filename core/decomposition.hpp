@@ -18,6 +18,11 @@
 // field of family f owns the faces [ng, ng + n] along f (the shared block
 // face is computed by both neighbours) and exchanges only the ghost faces
 // strictly outside them, matched by global face index.
+// Outside a non-periodic outer side of axis a, this block's ghosts along a
+// are never written; a corner ghost that is outside along a but lies in a
+// neighbour's ghost region along a later axis b > a receives that
+// neighbour's value there (its boundary-condition ghost), as one rank would
+// hold it.
 #pragma once
 
 #include <mpi.h>
