@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/geometry/cut_cell_geometry.hpp"
 #include "tests/viscous/viscous_test_util.hpp"
 
 using namespace drum;
@@ -126,5 +127,39 @@ TEST_CASE("viscous: the rotating drum's rigid rotation solves the implicit step 
     // Relative residual 1e-10 of rho u / dt; A is at least as strong as rho / dt
     // on every face, so the velocity error stays within ~1e-9 Omega R.
     REQUIRE(e.max < 1e-8 * p.omega * p.R);
+  }
+}
+
+TEST_CASE("viscous: wall distances and unknown faces agree with CutCellGeometry", "[viscous][unit]") {
+  const Real R = 0.0975;
+  for (int dim : {2, 3}) {
+    auto dec = drum_decomposition(MPI_COMM_WORLD, dim, 40, R, 8);
+    const Grid& g = dec->local_grid();
+    DrumShape shape;
+    shape.radius = R;
+    shape.z_end = dim == 3 ? dec->global_grid().n_global[2] * g.h : 0;
+    const CutCellGeometry geo = build_drum_geometry(g, shape);
+    ViscousSolver s(*dec, drum_domain(R, 1.0));
+    long faces = 0;
+    Real worst = 0;
+    for (int f = 0; f < dim; ++f) {
+      auto mine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.coef(0).wall[f]);
+      auto act = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.coef(0).act[f]);
+      auto theirs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), geo.wall_dist[f]);
+      auto ap = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), geo.aperture[f]);
+      const Range3 r = g.faces(f);
+      for (int k = r.lo[2]; k < r.hi[2]; ++k)
+        for (int j = r.lo[1]; j < r.hi[1]; ++j)
+          for (int i = r.lo[0]; i < r.hi[0]; ++i) {
+            if (!act(i, j, k)) continue;
+            REQUIRE(ap(i, j, k) > 0);  // an unknown face is an open face
+            ++faces;
+            for (int d = 0; d < 4; ++d) worst = std::max(worst, std::fabs(mine(i, j, k, d) - theirs(i, j, k, d)));
+          }
+    }
+    REQUIRE(faces > 0);
+    // Both evaluate the same closed form in units of h; the 1e-8 round-off
+    // guard of viscous_walls is the largest admissible difference.
+    REQUIRE(worst <= 1e-8);
   }
 }
