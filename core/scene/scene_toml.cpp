@@ -16,8 +16,11 @@ namespace {
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
+    if (ch == '\n') out += "\\n";
+    else if (ch == '\t') out += "\\t";
+    else if (ch == '\r') out += "\\r";
+    else if (ch == '"' || ch == '\\') out += std::string("\\") + ch;
+    else out += ch;
   }
   return out + "\"";
 }

@@ -117,6 +117,8 @@ void check_words(const Scene& s) {
                     ch == '-' || ch == '_' || ch == '.';
     if (!ok) throw InputError("name = '" + s.name + "': only letters, digits, '-', '_' and '.' are allowed");
   }
+  if (s.description.find_first_of("\r\n") != std::string::npos)
+    throw InputError("description: must be one line (`drum_kokkos scenes` prints one line per scene)");
   if (s.init.motion != "rest" && s.init.motion != "solid-body")
     throw InputError("init.motion = '" + s.init.motion + "': must be rest or solid-body");
 }

@@ -161,6 +161,7 @@ TEST_CASE("every bad value is an InputError naming its key", "[scene][unit]") {
       {"time.revs", "0", "> 0"},                {"solver.poisson_tol", "-1e-8", "(0, 1)"},
       {"solver.viscous_tol", "1", "(0, 1)"},    {"solver.picard", "-1", "[0, 100]"},
       {"output.snapshot_interval", "0", "> 0"}, {"name", "a b", "letters"},
+      {"description", "two\nlines", "one line"},
   };
   for (const auto& b : bad) {
     INFO(b.key << " = " << b.value);
@@ -206,7 +207,7 @@ TEST_CASE("scene files: syntax errors, unknown keys and wrong types are named", 
 TEST_CASE("canonical_toml round-trips every scene exactly", "[scene][unit]") {
   std::vector<Scene> scenes = drum::builtin_scenes(dirs());
   scenes.push_back(load("santos", {{"drum.omega", "0.1"}, {"time.end", "3.3"}, {"material.mu_2", "0.7000000000000001"},
-                                   {"output.pictures", "false"}, {"description", "say \"hi\""}}));
+                                   {"output.pictures", "false"}, {"description", "say \"hi\"\tand\\ go"}}));
   for (const auto& s : scenes) {
     INFO(s.name);
     const std::string text = s.canonical_toml();
