@@ -43,10 +43,9 @@ int converge_command(const RunOptions& o, MPI_Comm comm) {
       std::fprintf(stderr, "drum_kokkos: converge case %s is not available yet\n", o.converge_case.c_str());
     return 2;
   }
-  // run_converge (core/converge) writes the table, converge.csv and converge.png.
-  if (rank_of(comm) == 0)
-    std::fprintf(stderr, "drum_kokkos: converge is not wired to run_converge yet (case %s)\n", c->name.c_str());
-  return 2;
+  const std::vector<int> cells = o.converge_cells.empty() ? c->default_cells : o.converge_cells;
+  run_converge(*c, cells, o.out_dir, comm);
+  return 0;
 }
 
 int run_app(const RunOptions& o, MPI_Comm comm) {

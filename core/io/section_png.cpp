@@ -13,7 +13,7 @@ namespace drum::io {
 namespace {
 
 constexpr int kTarget = 640;  // pixels along the longer side of the field
-constexpr int kMarginL = 20, kMarginT = 44, kMarginB = 24, kBarGap = 28, kBarW = 24, kMarginR = 96;
+constexpr int kMarginL = 20, kMarginT = 60, kMarginB = 24, kBarGap = 28, kBarW = 24, kMarginR = 96;
 
 void validate(const SectionPicture& p) {
   if (p.nx < 1 || p.ny < 1) throw std::invalid_argument("section picture: grid " + std::to_string(p.nx) + "x" + std::to_string(p.ny) + " is empty");
@@ -49,7 +49,8 @@ void draw_colour_bar(Canvas& c, const SectionPicture& p, const SectionLayout& L,
     c.fill_rect(L.bar_x0 + kBarW, y - 1, L.bar_x0 + kBarW + 6, y + 1, colours::black);
     c.text(L.bar_x0 + kBarW + 10, y - 7, tick_label(p.vmin + k * (p.vmax - p.vmin) / 4), colours::black, 2);
   }
-  if (!p.label.empty()) c.text(L.bar_x0 + kBarW / 2, L.y0 - 22, p.label, colours::black, 2, Align::Centre);
+  // The label sits above the top tick label (which reaches y0 - 7).
+  if (!p.label.empty()) c.text(L.bar_x0 + kBarW / 2, L.y0 - 30, p.label, colours::black, 2, Align::Centre);
 }
 
 }  // namespace
