@@ -24,6 +24,7 @@ VofAdvector::VofAdvector(const Decomposition& dec, const ScalarField& kappa, con
   met_.kappa_c = kappa;
   for (int f = 0; f < g_.dim; ++f) met_.ap[f] = aperture[f];
   met_.owner = build_merge_groups(g_, kappa, opt.kappa_merge);
+  met_.kappa_merge = opt.kappa_merge;
   merged_ = dec.sum(count_merged(g_, met_.owner));
   allocate();
 }
@@ -47,15 +48,37 @@ void VofAdvector::fill_ghosts(const ScalarField& f) const {
       if (dec_.neighbour(a, s) == MPI_PROC_NULL) fill_zero_gradient(g_, f, a, s);
 }
 
+// Per sweep the WY update stays in [0, 1] when neither the volume entering
+// nor the volume leaving a cell exceeds half its (group) volume; on uncut
+// cells that is |u| dt / h <= 1/2. Slaves count with the group's least
+// volume kappa_merge (docs/vof.md).
 Real VofAdvector::max_cfl(const FaceField& u, Real dt) const {
   Real m = 0;
+  const BoxMetric box;
   for (int a = 0; a < g_.dim; ++a) {
     const ScalarField ua = u[a];
+    const int ei = a == 0, ej = a == 1, ek = a == 2;
     Real ma = 0;
-    par_reduce("vof::max_cfl", g_.faces(a), KOKKOS_LAMBDA(const int i, const int j, const int k, Real& acc) {
-      const Real v = kmath::fabs(ua(i, j, k));
-      if (v > acc) acc = v;
-    }, Kokkos::Max<Real>(ma));
+    if (!cut_) {
+      par_reduce("vof::max_cfl", g_.faces(a), KOKKOS_LAMBDA(const int i, const int j, const int k, Real& acc) {
+        const Real v = kmath::fabs(ua(i, j, k)) * box.aperture(a, i, j, k);
+        if (v > acc) acc = v;
+      }, Kokkos::Max<Real>(ma));
+    } else {
+      const CutMetric met = met_;
+      const Real km = opt_.kappa_merge;
+      par_reduce("vof::max_cfl_cut", g_.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k, Real& acc) {
+        const int code = met.owner(i, j, k);
+        if (code == kClosed) return;
+        const Real V = code == kSelf || code == kSelf + 100 ? met.kappa(i, j, k) : kmath::max(met.kappa(i, j, k), km);
+        const Real ql = ua(i, j, k) * met.aperture(a, i, j, k);
+        const Real qh = ua(i + ei, j + ej, k + ek) * met.aperture(a, i + ei, j + ej, k + ek);
+        const Real in = kmath::max(ql, Real(0)) + kmath::max(-qh, Real(0));
+        const Real out = kmath::max(-ql, Real(0)) + kmath::max(qh, Real(0));
+        const Real v = kmath::max(in, out) / V;
+        if (v > acc) acc = v;
+      }, Kokkos::Max<Real>(ma));
+    }
     m = kmath::max(m, ma);
   }
   return dec_.max(m) * dt / g_.h;

@@ -25,7 +25,7 @@ struct VofOptions {
 
 struct VofStats {
   int substeps = 0;
-  Real cfl = 0;  // max |u| dt / h of the whole step (before sub-cycling)
+  Real cfl = 0;  // max |u| dt / h of the whole step (before sub-cycling; cut cells: max(in, out) / V)
 };
 
 class VofAdvector {

@@ -23,16 +23,21 @@ VofCaseResult run_vof_box_case(const VofBoxCase& c, int n, MPI_Comm comm) {
   VofAdvector vof(dec);
   vof.fill_ghosts(alpha);
   const Real mass0 = vof.granular_volume(alpha);
-  const Real dt_cfl = c.cfl * h / (c.f_max * c.u0_max);
-  const long steps = long(std::ceil(c.t_end / std::min(c.dt_max, dt_cfl) * (1 - 1e-12)));
-  const Real dt = c.t_end / steps;
+  // Like Basilisk's timestep(): dt from the CFL of the velocity at the start
+  // of the step, capped by dt_max, stretched to land on t_end exactly.
   VofCaseResult r;
   r.alpha_min = 1;
   r.alpha_max = 0;
-  for (long s = 0; s < steps; ++s) {
+  long steps = 0;
+  Real t = 0;
+  while (t < c.t_end * (1 - 1e-14)) {
+    const Real fa = c.f ? std::fabs(c.f(t)) : Real(1);
+    const Real dt_cfl = std::min(c.dt_max, c.cfl * h / (std::max(fa, Real(1e-6)) * c.u0_max));
+    const Real left = c.t_end - t;
+    const Real dt = left / std::ceil(left / dt_cfl * (1 - 1e-12));
     const FaceField* us = &u0;
     if (c.f) {
-      scale_velocity(g, u0, c.f((s + Real(0.5)) * dt), u);
+      scale_velocity(g, u0, c.f(t + dt / 2), u);
       us = &u;
     }
     r.substeps += vof.advect(alpha, ScalarField(), *us, dt).substeps;
@@ -40,6 +45,8 @@ VofCaseResult run_vof_box_case(const VofBoxCase& c, int n, MPI_Comm comm) {
     vof.bounds(alpha, lo, hi);
     r.alpha_min = std::min(r.alpha_min, lo);
     r.alpha_max = std::max(r.alpha_max, hi);
+    t += dt;
+    ++steps;
   }
   r.steps = steps;
   r.mass_drift = std::fabs(vof.granular_volume(alpha) - mass0) / mass0;

@@ -18,10 +18,9 @@ struct VofBoxCase {
   LevelSet shape;               // phi < 0 inside the grains
   StreamFunction psi0;
   std::function<Real(Real)> f;  // time factor of the velocity (empty: 1)
-  Real f_max = 1;               // max |f| over the run
   Real u0_max = 1;              // max |u0| over the box
   Real t_end = 1;
-  Real cfl = Real(0.5);         // dt = min(dt_max, cfl h / (f_max u0_max)), then even steps
+  Real cfl = Real(0.5);         // dt = min(dt_max, cfl h / (|f(t)| u0_max)), landing on t_end
   Real dt_max = Real(1e30);
 };
 

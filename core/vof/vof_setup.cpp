@@ -99,3 +99,55 @@ FractionError fraction_error(const Decomposition& dec, const ScalarField& alpha,
 }
 
 }  // namespace drum::vof
+
+#include <vector>
+
+#include "core/geometry/cut_cell_geometry.hpp"
+
+namespace drum::vof {
+
+void drum_rotation_velocity(const Grid& g, const CutCellGeometry& geo, const DrumShape& shape, Real omega,
+                            FaceField& u) {
+  const Real R = shape.radius, h = g.h, psi_wall = -omega * R * R / 2;
+  const int nvx = g.extent(0) + 1, nvy = g.extent(1) + 1;
+  std::vector<char> wall_vertex(size_t(nvx) * nvy, 0);
+  auto ap0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), geo.aperture[0]);
+  auto ap1 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), geo.aperture[1]);
+  // Open part [lo, hi] of the segment c + [0, h] at distance d from the axis.
+  auto clip = [&](Real d, Real c, Real& lo, Real& hi) {
+    const Real yc = std::sqrt(std::max(R * R - d * d, Real(0)));
+    lo = std::max(c, -yc);
+    hi = std::min(c + h, yc);
+    return hi > lo;
+  };
+  for (int pass = 0; pass < 2; ++pass)
+    for (int f = 0; f < 2; ++f) {
+      auto ap = f == 0 ? ap0 : ap1;
+      auto u_h = Kokkos::create_mirror_view(u[f]);
+      for (int j = 0; j < int(u_h.extent(1)); ++j)
+        for (int i = 0; i < int(u_h.extent(0)); ++i) {
+          const Real x = g.face_coord(0, i) - shape.cx, y = g.face_coord(1, j) - shape.cy;
+          Real lo, hi;
+          const bool raw = f == 0 ? clip(x, y, lo, hi) : clip(y, x, lo, hi);
+          const int di = f == 1, dj = f == 0;  // the face's second vertex
+          if (pass == 0) {
+            if (raw && ap(i, j, 0) == 0) wall_vertex[size_t(i) + size_t(nvx) * j] = wall_vertex[size_t(i + di) + size_t(nvx) * (j + dj)] = 1;
+            continue;
+          }
+          u_h(i, j, 0) = 0;
+          if (!raw || ap(i, j, 0) == 0) continue;
+          const Real c0 = f == 0 ? y : x;
+          auto psi_end = [&](Real s, bool at_wall, int vi, int vj) {
+            if (at_wall || wall_vertex[size_t(vi) + size_t(nvx) * vj]) return psi_wall;
+            const Real px = f == 0 ? x : s, py = f == 0 ? s : y;
+            return -omega * (px * px + py * py) / 2;
+          };
+          const Real p_lo = psi_end(lo, lo > c0, i, j), p_hi = psi_end(hi, hi < c0 + h, i + di, j + dj);
+          // x faces: u h a = psi(hi) - psi(lo); y faces: v h a = -(psi(hi) - psi(lo)).
+          u_h(i, j, 0) = (f == 0 ? 1 : -1) * (p_hi - p_lo) / (ap(i, j, 0) * h);
+        }
+      if (pass == 1) Kokkos::deep_copy(u[f], u_h);
+    }
+}
+
+}  // namespace drum::vof

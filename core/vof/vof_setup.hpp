@@ -35,3 +35,21 @@ struct FractionError {
 FractionError fraction_error(const Decomposition& dec, const ScalarField& alpha, const ScalarField& ref);
 
 }  // namespace drum::vof
+
+namespace drum {
+struct CutCellGeometry;
+struct DrumShape;
+}  // namespace drum
+
+namespace drum::vof {
+
+// Rigid rotation Omega about the drum axis on the cut-cell grid (2D): the
+// flux through the open part of every face is the difference of the stream
+// function psi = -Omega r^2 / 2 between its ends, psi_wall on the wall (a
+// streamline), so sum_f a_f u_f h = 0 in every open cell to round-off. The
+// ends of faces dropped by the geometry (aperture 0 next to a closed cell)
+// are given psi_wall too, which keeps the sums closed there.
+void drum_rotation_velocity(const Grid& g, const CutCellGeometry& geo, const DrumShape& shape, Real omega,
+                            FaceField& u);
+
+}  // namespace drum::vof

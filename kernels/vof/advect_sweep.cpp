@@ -27,6 +27,20 @@ KOKKOS_INLINE_FUNCTION void face_flux(const Metric& met, const ScalarField& u, c
     const Real m[3] = {m0(di, dj, dk), m1(di, dj, dk), D == 3 ? m2(di, dj, dk) : Real(0)};
     g = slab_fraction<D>(m, pa(di, dj, dk), axis, up ? s : -s, up);
   }
+  if (Metric::cut) {
+    // The PLIC of a cut cell is that of the whole cell (docs/vof.md), so its
+    // slabs need not hold what the open part holds: limit the donor's
+    // outgoing grains and air of this sweep to its content (group volume for
+    // merged cells), which keeps the update bounded.
+    const int ei = axis == 0, ej = axis == 1, ek = axis == 2;
+    const Real ql = u(di, dj, dk) * met.aperture(axis, di, dj, dk);
+    const Real qh = u(di + ei, dj + ej, dk + ek) * met.aperture(axis, di + ei, dj + ej, dk + ek);
+    const Real qout = (kmath::max(-ql, Real(0)) + kmath::max(qh, Real(0))) * cfl_scale;
+    const int code = met.owner_code(di, dj, dk);
+    const Real V = (code == kSelf || code == kSelf + 100) ? met.kappa(di, dj, dk)
+                                                          : kmath::max(met.kappa(di, dj, dk), met.kappa_merge);
+    if (qout > 0) g = kmath::clamp(g, kmath::max(Real(0), 1 - (1 - c) * V / qout), kmath::min(Real(1), c * V / qout));
+  }
   F = g * Q;
   if (q.size() > 0) Fq = c > kPureEps ? (q(di, dj, dk) / c) * F : Real(0);
 }

@@ -96,7 +96,7 @@ void begin_step(const Grid& g, const ScalarField& alpha, const ScalarField& c, c
 void end_step(const Grid& g, const ScalarField& alpha, const ScalarField& q, const ScalarField& c) {
   par_for("vof::end_step", g.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
     const Real a = alpha(i, j, k);
-    if (a > kPureEps) c(i, j, k) = kmath::clamp(q(i, j, k) / a, Real(0), Real(1));
+    if (a > kPureEps) c(i, j, k) = q(i, j, k) / a;
   });
 }
 

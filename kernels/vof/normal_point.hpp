@@ -5,7 +5,8 @@
 // 2D: ELVIRA (Pilliod & Puckett, J. Comput. Phys. 199, 2004): six candidate
 // slopes (backward, central, forward differences of the column sums along x
 // and along y); the one whose plane reproduces the 3x3 block best in the L2
-// sense wins. Exact for any straight line the block resolves.
+// sense wins, then a golden-section search of the angle around it polishes
+// the fit (LVIRA, Puckett 1991). Exact for any straight line the block resolves.
 // 3D: mixed Youngs-centred (Aulisa et al., J. Comput. Phys. 225, 2007): the
 // three centred-column (height) candidates, the one most aligned with its own
 // column axis; Youngs' gradient replaces it where that axis does not
@@ -66,6 +67,28 @@ KOKKOS_INLINE_FUNCTION void elvira_normal(const Real st[27], Real m[3]) {
     const Real a = cell_alpha<2>(mc, c);
     const Real e = elvira_misfit(st, mc, a);
     if (e < best) { best = e; m[0] = mc[0]; m[1] = mc[1]; }
+  }
+  // LVIRA-style polish: golden-section search of the angle around the best
+  // candidate; taken only if it fits the block better (an exact line has
+  // misfit 0 and is kept as it is).
+  if (best > Real(1e-24)) {
+    const Real th0 = kmath::atan2(m[1], m[0]);
+    const Real gr = Real(0.6180339887498949);
+    Real lo = th0 - Real(0.12), hi = th0 + Real(0.12);
+    auto misfit = [&](Real th, Real* mo) {
+      Real mt[3] = {kmath::cos(th), kmath::sin(th), 0};
+      if (mo) { mo[0] = mt[0]; mo[1] = mt[1]; }
+      return elvira_misfit(st, mt, cell_alpha<2>(mt, c));
+    };
+    Real x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
+    Real f1 = misfit(x1, nullptr), f2 = misfit(x2, nullptr);
+    for (int it = 0; it < 16; ++it) {
+      if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - gr * (hi - lo); f1 = misfit(x1, nullptr); }
+      else { lo = x1; x1 = x2; f1 = f2; x2 = lo + gr * (hi - lo); f2 = misfit(x2, nullptr); }
+    }
+    Real mt[3];
+    const Real e = misfit(Real(0.5) * (lo + hi), mt);
+    if (e < best) { m[0] = mt[0]; m[1] = mt[1]; }
   }
 }
 

@@ -21,8 +21,10 @@ constexpr int kClosed = -1;
 
 struct BoxMetric {
   static constexpr bool cut = false;
+  static constexpr Real kappa_merge = 0;
   KOKKOS_INLINE_FUNCTION Real kappa(int, int, int) const { return 1; }
   KOKKOS_INLINE_FUNCTION Real aperture(int, int, int, int) const { return 1; }
+  KOKKOS_INLINE_FUNCTION int owner_code(int, int, int) const { return kSelf; }
 };
 
 struct CutMetric {
@@ -30,6 +32,8 @@ struct CutMetric {
   ScalarField kappa_c;       // open volume fraction per cell (ghosts included)
   ScalarField ap[3];         // aperture per face family
   View3<int> owner;          // merge groups (see above)
+  Real kappa_merge = Real(0.5);
+  KOKKOS_INLINE_FUNCTION int owner_code(int i, int j, int k) const { return owner(i, j, k); }
   KOKKOS_INLINE_FUNCTION Real kappa(int i, int j, int k) const { return kappa_c(i, j, k); }
   KOKKOS_INLINE_FUNCTION Real aperture(int f, int i, int j, int k) const { return ap[f](i, j, k); }
 };

@@ -1,3 +1,5 @@
 drum_catch_test(vof_unit "[vof][unit]" unit 1)
 drum_catch_test(vof_mpi2 "[vof][mpi]" mpi 2)
 drum_catch_test(vof_mpi4 "[vof][mpi]" mpi 4)
+drum_catch_test(vof_verification "[vof][verification]" verification 1)
+drum_catch_test(vof_validation "[vof][validation]" validation 1)

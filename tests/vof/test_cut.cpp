@@ -1,0 +1,111 @@
+// VoF through the cut cells of a 2D drum: a flat bed (and a species split at
+// x = 0) carried by rigid rotation for 1000 steps at Courant 0.8, so the
+// interface and the species boundary cross the cut cells and the merged
+// small cells many times. Total volume conserved to 1e-12 and 1 and N ranks
+// identical; bounds and species near the wall are still open (validation).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/geometry/cut_cell_geometry.hpp"
+#include "core/vof/advect_vof.hpp"
+#include "core/vof/vof_setup.hpp"
+
+using namespace drum;
+using namespace drum::vof;
+
+namespace {
+
+struct CutRun {
+  Real m0, m1, s0, s1, lo = 1, hi = 0;
+  long merged = 0;
+  std::vector<Real> field;  // alpha in global (i, j) order, on rank 0's view of its block
+};
+
+CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposition** keep) {
+  DrumGridSpec spec;
+  spec.dim = 2;
+  spec.cells = cells;
+  spec.radius = 0.1;
+  spec.shift_x = 0.37;
+  spec.shift_y = 0.21;
+  DrumShape shape;
+  const Grid global = make_drum_grid(spec, &shape);
+  auto* dec = new Decomposition(comm, global);
+  const Grid& g = dec->local_grid();
+  const CutCellGeometry geo = build_drum_geometry(g, shape);
+  ScalarField alpha = make_cell_field(g, "alpha"), c = make_cell_field(g, "c");
+  init_fraction(g, alpha, [](Real, Real y, Real) { return y + 0.02; });
+  init_fraction(g, c, [](Real x, Real, Real) { return x; });
+  FaceField u(g, "u");
+  const Real omega = 2.0;
+  drum_rotation_velocity(g, geo, shape, omega, u);
+  dec->exchange(u);
+  VofAdvector vof(*dec, geo.kappa, geo.aperture);
+  vof.fill_ghosts(alpha);
+  vof.fill_ghosts(c);
+  CutRun r;
+  r.merged = vof.merged_cells();
+  r.m0 = vof.granular_volume(alpha);
+  r.s0 = vof.species_volume(alpha, c);
+  const Real dt = 0.8 * g.h / (omega * shape.radius);
+  for (int s = 0; s < steps; ++s) {
+    vof.advect(alpha, c, u, dt);
+    Real lo, hi;
+    vof.bounds(alpha, lo, hi);
+    r.lo = std::min(r.lo, lo);
+    r.hi = std::max(r.hi, hi);
+  }
+  r.m1 = vof.granular_volume(alpha);
+  r.s1 = vof.species_volume(alpha, c);
+  *out = alpha;
+  *keep = dec;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("VoF conserves volume through cut cells over 1000 steps", "[vof][unit]") {
+  ScalarField a;
+  Decomposition* dec = nullptr;
+  const CutRun r = run_cut(32, 1000, MPI_COMM_SELF, &a, &dec);
+  INFO("merged cells " << r.merged << ", mass " << r.m0 << " -> " << r.m1);
+  CHECK(r.merged > 0);
+  CHECK(std::fabs(r.m1 - r.m0) < 1e-12 * r.m0);
+  delete dec;
+}
+
+// OPEN (docs/vof.md): near the wall the PLIC is that of the whole cell, and
+// alpha overshoots [0, 1] by ~1e-2 there, which also leaks species volume
+// where alpha < 0. Kept as a failing validation test until fixed.
+TEST_CASE("VoF through cut cells stays bounded and conserves species", "[vof][validation]") {
+  ScalarField a;
+  Decomposition* dec = nullptr;
+  const CutRun r = run_cut(32, 1000, MPI_COMM_SELF, &a, &dec);
+  INFO("species " << r.s0 << " -> " << r.s1 << ", alpha in [" << r.lo << ", " << r.hi << "]");
+  CHECK(std::fabs(r.s1 - r.s0) < 1e-12 * r.m0);
+  CHECK(r.lo >= -1e-12);
+  CHECK(r.hi <= 1 + 1e-12);
+  delete dec;
+}
+
+TEST_CASE("VoF through cut cells gives the same field on 1 and N ranks", "[vof][mpi]") {
+  ScalarField a_n, a_1;
+  Decomposition *dn = nullptr, *d1 = nullptr;
+  run_cut(32, 100, MPI_COMM_WORLD, &a_n, &dn);
+  run_cut(32, 100, MPI_COMM_SELF, &a_1, &d1);
+  const Grid& g = dn->local_grid();
+  const Grid& g1 = d1->local_grid();
+  auto h_n = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a_n);
+  auto h_1 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a_1);
+  Real diff = 0;
+  const Range3 r = g.cells();
+  for (int j = r.lo[1]; j < r.hi[1]; ++j)
+    for (int i = r.lo[0]; i < r.hi[0]; ++i) {
+      const int i1 = g.global_index(0, i) + g1.ng[0], j1 = g.global_index(1, j) + g1.ng[1];
+      diff = std::max(diff, std::fabs(h_n(i, j, 0) - h_1(i1, j1, 0)));
+    }
+  CHECK(dn->max(diff) < 1e-14);
+  delete dn;
+  delete d1;
+}
