@@ -1,7 +1,11 @@
-// Hidden exploration case (not in ctest): cycle counts against parameters
-// from the environment, to tune the smoother and closures.
+// Hidden exploration case (not in ctest; tag [.viscous-explore]): cycle
+// counts against parameters from the environment (X_N, X_DIM, X_EDGE,
+// X_ETA_AIR, ... below), the source of the impulsive-start table of
+// docs/viscous.md. It only checks that the solve stays finite and that the
+// independently recomputed residual matches the reported one.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -39,6 +43,8 @@ TEST_CASE("viscous: exploration", "[.viscous-explore]") {
   s.update(rho_f, eta);
   fill_faces(g, rhs, [&](int f, Real, Real, Real) { return f == 1 ? -9.81 * 1000 : 0.0; });
   const SolveStats st = s.solve(u, rhs, p.dt, 1e-8, 60);
+  REQUIRE(std::isfinite(st.final_residual));
+  REQUIRE(s.relative_residual(u, rhs, p.dt) == Approx(st.final_residual).epsilon(1e-6));
   std::printf("explore N=%d levels=%d it=%d r0=%.3e r=%.3e\n", N, s.levels(), st.iterations, st.initial_residual,
               st.final_residual);
 }
