@@ -21,10 +21,9 @@ pressure::CycleType parse_cycle(const std::string& s) {
 }
 
 // The solution gathered on rank 0 as a dense interior array.
-std::vector<double> gather_solution(const pressure::BlockSplit& split, const Grid& global, const ScalarField& p,
-                                    MPI_Comm comm) {
-  pressure::LevelComm lc(comm, split.nb);
-  const pressure::Agglomeration agg(lc, split.local, global);
+std::vector<double> gather_solution(const Decomposition& dec, const Grid& global, const ScalarField& p) {
+  const pressure::LevelComm lc(dec);
+  const pressure::Agglomeration agg(lc, dec.local_grid(), global);
   ScalarField root = lc.rank() == 0 ? make_cell_field(global, "perf::p_root") : ScalarField();
   agg.gather(p, root, -1);
   std::vector<double> out;
@@ -49,9 +48,9 @@ int run_poisson_benchmark(const PoissonBenchOptions& o, bool json, MPI_Comm comm
   spec.rho_heavy = o.ratio == 1230 ? 1476.0 : o.ratio * 1.2;
   const pressure::Benchmark bm(spec);
   pressure::BoxBoundary bc;  // walls everywhere: the disc and the 3D end planes
-  const pressure::BlockSplit split = pressure::split_blocks(comm, bm.global, {{size, 1, 1}}, bc);  // x slabs (§7)
-  const Grid& g = split.local;
-  const auto metric = pressure::make_disc_metric(g, bm.disc);
+  const Decomposition dec(comm, bm.global, {{0, 0, 0}}, {{size, 1, 1}});  // x slabs (§7)
+  const Grid& g = dec.local_grid();
+  const auto metric = bm.metric(dec);
   ScalarField rho = make_cell_field(g, "perf::rho"), rhs = make_cell_field(g, "perf::rhs");
   ScalarField p = make_cell_field(g, "perf::p");
   pressure::fill_benchmark_fields(bm, g, metric, rho, rhs);
@@ -64,7 +63,7 @@ int run_poisson_benchmark(const PoissonBenchOptions& o, bool json, MPI_Comm comm
   opt.harmonic_faces = spec.harmonic;
   MPI_Barrier(comm);
   Kokkos::Timer t_setup;
-  pressure::PoissonSolver solver(comm, g, split.nb, metric, bc, opt);
+  pressure::PoissonSolver solver(dec, metric, bc, opt);
   const double hierarchy_s = t_setup.seconds();
   Kokkos::Timer t_coef;
   solver.set_density(rho);
@@ -86,7 +85,7 @@ int run_poisson_benchmark(const PoissonBenchOptions& o, bool json, MPI_Comm comm
     if (r == 0) cold = s;
     best = std::min(best, s);
   }
-  const std::vector<double> p_all = gather_solution(split, bm.global, p, comm);
+  const std::vector<double> p_all = gather_solution(dec, bm.global, p);
   if (rank != 0) return 0;
   const pressure::BenchmarkCheck chk = pressure::reference_check(bm, p_all);
   const std::string line = fmt::format(

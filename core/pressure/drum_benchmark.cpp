@@ -3,13 +3,21 @@
 
 #include <cmath>
 
+#include "core/geometry/cut_cell_geometry.hpp"
+
 namespace drum::pressure {
 
 Benchmark::Benchmark(const BenchmarkSpec& s) : spec(s) {
-  const double h = 2 * R / s.n;
-  const int nz = s.dim == 3 ? int(std::floor(W / h + 0.5)) : 1;
-  global = make_global_grid(s.dim, {{s.n, s.n, nz}}, h, {{-R, -R, 0.0}}, 1);
-  disc.R = R;
+  DrumGridSpec gs;
+  gs.dim = s.dim;
+  gs.cells = s.n;
+  gs.radius = R;
+  gs.length = 2 * W;  // the half drum z in [0, W] is simulated
+  gs.ghosts = 1;
+  global = make_drum_grid(gs, &shape);
+  const double h = global.h;
+  const int nz = global.n_global[2];
+  disc.dm = make_drum_metric(global, shape);
   disc.cut = s.cut;
   y_fill = disc_fill_line(s.fill, R);
   pin[0] = s.n / 2;
@@ -28,6 +36,11 @@ double Benchmark::rho(int gi, int gj) const {
     y = -std::sin(t) * x + std::cos(t) * y;
   }
   return y < y_fill ? spec.rho_heavy : spec.rho_light;
+}
+
+poisson::PoissonMetric Benchmark::metric(const Decomposition& d) const {
+  if (spec.cut) return poisson_metric(build_drum_geometry(d, shape));
+  return make_poisson_metric(d.local_grid(), disc);
 }
 
 double Benchmark::source(int gi, int gj, int gk) const {
@@ -60,7 +73,7 @@ BenchmarkCheck reference_check(const Benchmark& bm, std::vector<double> p) {
   const double h = g.h, inv_h2 = 1 / (h * h);
   std::vector<double> kap(long(nx) * ny);
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) kap[i + long(nx) * j] = disc_kappa(g, bm.disc, i, j);
+    for (int i = 0; i < nx; ++i) kap[i + long(nx) * j] = bm.disc.column_kappa(i, j);
   auto K = [&](int i, int j) { return (i < 0 || j < 0 || i >= nx || j >= ny) ? 0.0 : kap[i + long(nx) * j]; };
   auto rho_f = [&](double a, double b) { return bm.spec.harmonic ? 2 * a * b / (a + b) : 0.5 * (a + b); };
   // couplings of the faces W, E, S, N, B, T of cell (i, j, k), before pinning
@@ -69,7 +82,7 @@ BenchmarkCheck reference_check(const Benchmark& bm, std::vector<double> p) {
     const int di[4] = {0, 1, 0, 0}, dj[4] = {0, 0, 0, 1};
     for (int q = 0; q < 4; ++q) {
       const int f = q / 2, fi = i + di[q], fj = j + dj[q];
-      const double a = disc_aperture(g, bm.disc, f, fi, fj);
+      const double a = bm.disc.aperture(f, fi, fj, 0);
       if (a == 0) continue;
       const int li = f == 0 ? fi - 1 : fi, lj = f == 1 ? fj - 1 : fj;
       c[q] = a / rho_f(bm.rho(li, lj), bm.rho(fi, fj)) * inv_h2;

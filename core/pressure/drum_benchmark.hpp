@@ -1,6 +1,7 @@
 // The pressure-Poisson benchmark of POISSON.md, built independently of the
 // library drivers' problem.h: drum R = 0.5 in [-R,R]^2 (x [0,W], W = 0.5, in
-// 3D), N cells across, sharp phases at the fill line y_f (fill 0.314, or a
+// 3D), N cells across, on the drum grid of core/geometry (make_drum_grid: the
+// same box, h = 2R/N, nz = round(W/h)); cut cells from CutCellGeometry, sharp phases at the fill line y_f (fill 0.314, or a
 // tilted line), arithmetic (or harmonic) face densities, source
 // f = cos(pi x) sin(2 pi y) + 0.5 cos(3 pi y + 0.3) + 0.25 x (x (1 + 0.5 cos(pi z/W))).
 // Our solver handles the null space by projection; the benchmark's pinned
@@ -11,7 +12,9 @@
 
 #include <vector>
 
-#include "core/pressure/disk_geometry.hpp"
+#include "core/decomposition.hpp"
+#include "core/geometry/drum_grid.hpp"
+#include "core/pressure/bench_metric.hpp"
 
 namespace drum::pressure {
 
@@ -27,7 +30,8 @@ struct BenchmarkSpec {
 struct Benchmark {
   BenchmarkSpec spec;
   Grid global;  // one ghost layer
-  DiscSpec disc;
+  DrumShape shape;
+  DiscMetric disc;  // cut or staircase, global indices
   double y_fill = 0;
   Int3 pin{{0, 0, 0}};
   double R = 0.5, W = 0.5;
@@ -35,6 +39,8 @@ struct Benchmark {
   explicit Benchmark(const BenchmarkSpec& s);
   double rho(int gi, int gj) const;                // cell density
   double source(int gi, int gj, int gk) const;     // f at the cell centre
+  // The metric on the block of d (cut: CutCellGeometry of d).
+  poisson::PoissonMetric metric(const Decomposition& d) const;
 };
 
 // Cell fields on a block: density and rhs = kappa f (the solver removes the

@@ -36,8 +36,17 @@ LevelComm::LevelComm(MPI_Comm comm, const int nb[3][2]) : comm_(comm) {
   }
 }
 
+LevelComm::LevelComm(const Decomposition& d) : decomp_(&d), comm_(d.comm()), rank_(d.rank()), size_(d.size()) {
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < 2; ++s) nb_[a][s] = d.neighbour(a, s);
+}
+
 void LevelComm::exchange(const Grid& g, const ScalarField& f) const {
   if (!member()) return;
+  if (decomp_) {
+    decomp_->exchange(f, g, -1);
+    return;
+  }
   for (int a = 0; a < g.dim; ++a) {
     if (nb_[a][0] == MPI_PROC_NULL && nb_[a][1] == MPI_PROC_NULL) continue;
     Range3 slab = g.all_cells();

@@ -3,10 +3,12 @@
 // scatter that agglomerate a level onto rank 0 when coarse grids become too
 // small to stay distributed (DESIGN.md §2 Multigrid).
 //
-// Multigrid keeps its own light communicator per level instead of a
-// Decomposition because coarse blocks must stay exactly aligned with the
-// fine blocks (coarse block = fine block / 2) and the agglomerated levels live
-// on rank 0 alone. Pack and unpack run as Kokkos kernels; MPI sees host
+// Distributed levels (the finest and every coarse block = fine block / 2 of
+// the same ranks) exchange and reduce through the Decomposition of the fine
+// grid (Decomposition::exchange on a block grid). Only the agglomerated
+// levels, which live on rank 0 alone (MPI_COMM_SELF, a periodic side is its
+// own neighbour), and stand-alone single-block solvers use the light
+// exchange here. Pack and unpack run as Kokkos kernels; MPI sees host
 // mirrors of the buffers (no copy on host backends).
 #pragma once
 
@@ -14,6 +16,7 @@
 
 #include <vector>
 
+#include "core/decomposition.hpp"
 #include "core/grid.hpp"
 
 namespace drum::pressure {
@@ -24,6 +27,8 @@ class LevelComm {
   // comm: the ranks of this level (MPI_COMM_NULL on ranks not in it);
   // nb[a][s]: neighbour ranks in comm (MPI_PROC_NULL on a box side).
   LevelComm(MPI_Comm comm, const int nb[3][2]);
+  // The ranks and neighbours of d; d must outlive this object and its copies.
+  explicit LevelComm(const Decomposition& d);
 
   bool member() const { return comm_ != MPI_COMM_NULL; }
   MPI_Comm comm() const { return comm_; }
@@ -40,6 +45,7 @@ class LevelComm {
   int min(int v) const;
 
  private:
+  const Decomposition* decomp_ = nullptr;
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
   int nb_[3][2] = {{MPI_PROC_NULL, MPI_PROC_NULL}, {MPI_PROC_NULL, MPI_PROC_NULL}, {MPI_PROC_NULL, MPI_PROC_NULL}};

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "core/fields.hpp"
-#include "core/pressure/disk_geometry.hpp"
+#include "core/decomposition.hpp"
+#include "core/geometry/cut_cell_geometry.hpp"
+#include "core/pressure/bench_metric.hpp"
 
 namespace drum::pressure {
 
@@ -49,19 +51,20 @@ double mms_source(int dim, double x, double y, double z) {
 
 MmsResult run_poisson_mms(int dim, int n, MPI_Comm comm, bool cut, const MgOptions& opt) {
   Kokkos::Timer timer;
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  int d[3] = {0, 0, 0};
-  MPI_Dims_create(size, dim, d);
-  const double h = 2 * R / n;
-  const Grid global = make_global_grid(dim, {{n, n, dim == 3 ? n / 2 : 1}}, h, {{-R, -R, 0.0}}, 1);
+  DrumGridSpec gs;
+  gs.dim = dim;
+  gs.cells = n;
+  gs.radius = R;
+  gs.length = 2 * L;  // the half drum z in [0, L]
+  gs.ghosts = 1;
+  DrumShape shape;
+  const Grid global = make_drum_grid(gs, &shape);
+  const double h = global.h;
   BoxBoundary bc;
-  const BlockSplit split = split_blocks(comm, global, {{d[0], d[1], dim == 3 ? d[2] : 1}}, bc);
-  const Grid& g = split.local;
-  DiscSpec disc;
-  disc.R = R;
-  disc.cut = cut;
-  const PoissonMetric m = make_disc_metric(g, disc);
+  const Decomposition dec(comm, global);
+  const Grid& g = dec.local_grid();
+  const PoissonMetric m = cut ? poisson_metric(build_drum_geometry(dec, shape))
+                              : make_poisson_metric(g, DiscMetric{make_drum_metric(global, shape), false});
   ScalarField rho = make_cell_field(g, "mms::rho"), rhs = make_cell_field(g, "mms::rhs"), p = make_cell_field(g, "mms::p");
   auto rho_h = Kokkos::create_mirror_view(rho);
   auto rhs_h = Kokkos::create_mirror_view(rhs);
@@ -75,7 +78,7 @@ MmsResult run_poisson_mms(int dim, int n, MPI_Comm comm, bool cut, const MgOptio
       }
   Kokkos::deep_copy(rho, rho_h);
   Kokkos::deep_copy(rhs, rhs_h);
-  PoissonSolver solver(comm, g, split.nb, m, bc, opt);
+  PoissonSolver solver(dec, m, bc, opt);
   solver.set_density(rho);
   const SolveStats st = solver.solve(rhs, p);
   auto p_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p);
@@ -89,7 +92,7 @@ MmsResult run_poisson_mms(int dim, int n, MPI_Comm comm, bool cut, const MgOptio
         s[0] += k_h(i, j, k) * (p_h(i, j, k) - mms_pressure(dim, x, y, z));
         s[1] += k_h(i, j, k);
       }
-  MPI_Allreduce(MPI_IN_PLACE, s, 2, MPI_DOUBLE, MPI_SUM, comm);
+  dec.sum(s, 2);
   const double mean = s[0] / s[1], vol = std::pow(h, dim);
   double e[3] = {0, 0, 0}, emax[2] = {0, 0}, cells = 0;
   for (int k = c.lo[2]; k < c.hi[2]; ++k)
@@ -106,8 +109,8 @@ MmsResult run_poisson_mms(int dim, int n, MPI_Comm comm, bool cut, const MgOptio
         if (kap < 1) emax[1] = std::max(emax[1], err);
       }
   double sums[3] = {e[0], e[1], cells};
-  MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm);
-  MPI_Allreduce(MPI_IN_PLACE, emax, 2, MPI_DOUBLE, MPI_MAX, comm);
+  dec.sum(sums, 3);
+  for (double& v : emax) v = dec.max(v);
   MmsResult r;
   r.n = n;
   r.open_cells = long(sums[2]);

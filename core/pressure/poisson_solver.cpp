@@ -10,34 +10,6 @@
 
 namespace drum::pressure {
 
-BlockSplit split_blocks(MPI_Comm comm, const Grid& global, Int3 dims, const BoxBoundary& bc) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  if (dims[0] * dims[1] * dims[2] != size)
-    throw std::invalid_argument("split_blocks: dims do not multiply to the rank count");
-  Int3 c{{rank % dims[0], (rank / dims[0]) % dims[1], rank / (dims[0] * dims[1])}};
-  BlockSplit s;
-  s.local = global;
-  for (int a = 0; a < 3; ++a) {
-    const int n = global.n_global[a], p = dims[a], base = n / p, rem = n % p;
-    if (base < 1) throw std::invalid_argument("split_blocks: fewer cells than ranks along an axis");
-    s.local.offset[a] = c[a] * base + (c[a] < rem ? c[a] : rem);
-    s.local.n[a] = base + (c[a] < rem ? 1 : 0);
-    for (int side = 0; side < 2; ++side) {
-      Int3 o = c;
-      o[a] += side == 0 ? -1 : 1;
-      const bool wrap = bc.side[a][side] == BoundaryType::periodic;
-      if (o[a] < 0 || o[a] >= p) {
-        if (!wrap) { s.nb[a][side] = MPI_PROC_NULL; continue; }
-        o[a] = (o[a] + p) % p;
-      }
-      s.nb[a][side] = o[0] + dims[0] * (o[1] + dims[1] * o[2]);
-    }
-  }
-  return s;
-}
-
 namespace {
 
 void alloc_level(MgLevel& L) {
@@ -74,15 +46,32 @@ Grid root_grid(const Grid& f) {
 PoissonSolver::PoissonSolver(MPI_Comm comm, const Grid& local, const int nb[3][2], const PoissonMetric& metric,
                              const BoxBoundary& bc, const MgOptions& opt)
     : metric_(metric), bc_(bc), opt_(opt) {
-  for (int a = 0; a < local.dim; ++a)
-    if (local.ng[a] < 1) throw std::invalid_argument("PoissonSolver: the grid needs a ghost layer");
   MPI_Comm_dup(comm, &comm_);
   for (int a = 0; a < 3; ++a)
     for (int s = 0; s < 2; ++s) nb_[a][s] = nb[a][s];
-  singular_ = !bc.any_dirichlet();
+  init(local, LevelComm(comm_, nb_));
+}
+
+PoissonSolver::PoissonSolver(const Decomposition& d, const PoissonMetric& metric, const BoxBoundary& bc,
+                             const MgOptions& opt)
+    : metric_(metric), bc_(bc), opt_(opt) {
+  for (int a = 0; a < 3; ++a) {
+    const bool periodic = bc.side[a][0] == BoundaryType::periodic || bc.side[a][1] == BoundaryType::periodic;
+    if (periodic != (d.periodic()[a] != 0))
+      throw std::invalid_argument("PoissonSolver: periodic sides differ from the decomposition's along axis " +
+                                  std::to_string(a));
+    for (int s = 0; s < 2; ++s) nb_[a][s] = d.neighbour(a, s);
+  }
+  init(d.local_grid(), LevelComm(d));
+}
+
+void PoissonSolver::init(const Grid& local, const LevelComm& fine) {
+  for (int a = 0; a < local.dim; ++a)
+    if (local.ng[a] < 1) throw std::invalid_argument("PoissonSolver: the grid needs a ghost layer");
+  singular_ = !bc_.any_dirichlet();
   MgLevel L0;
   L0.g = local;
-  L0.comm = LevelComm(comm_, nb_);
+  L0.comm = fine;
   alloc_level(L0);
   levels_.push_back(L0);
   rho0_ = make_cell_field(local, "mg::rho");

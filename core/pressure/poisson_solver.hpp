@@ -55,15 +55,6 @@ struct SolveStats {
   bool converged = false;
 };
 
-// This rank's block of a global grid split into dims blocks (x fastest rank
-// order, POISSON.md §7 sizes: lo = r floor(n/p) + min(r, n mod p)), with the
-// neighbour ranks in comm (periodic sides wrap).
-struct BlockSplit {
-  Grid local;
-  int nb[3][2];
-};
-BlockSplit split_blocks(MPI_Comm comm, const Grid& global, Int3 dims, const BoxBoundary& bc);
-
 struct MgLevel {
   Grid g;
   PoissonCoef A;
@@ -77,8 +68,12 @@ struct MgLevel {
 
 class PoissonSolver {
  public:
-  // local: this rank's block (any ghost depth >= 1); nb: neighbour ranks in
-  // comm; metric: cut-cell kappa and apertures on local (empty: box).
+  // The block of d (any ghost depth >= 1); distributed levels exchange through
+  // d, which must outlive the solver. metric: cut-cell kappa and apertures on
+  // d.local_grid() (empty: box), e.g. poisson_metric(CutCellGeometry).
+  PoissonSolver(const Decomposition& d, const PoissonMetric& metric, const BoxBoundary& bc,
+                const MgOptions& opt = MgOptions());
+  // A stand-alone block: local with neighbour ranks nb in comm (tests, one rank).
   PoissonSolver(MPI_Comm comm, const Grid& local, const int nb[3][2], const PoissonMetric& metric,
                 const BoxBoundary& bc, const MgOptions& opt = MgOptions());
   ~PoissonSolver();
@@ -108,6 +103,7 @@ class PoissonSolver {
   void precondition(const ScalarField& r, const ScalarField& z);
 
  private:
+  void init(const Grid& local, const LevelComm& fine);
   void build_hierarchy();
   void restrict_to_coarse_levels();
   void cycle(int l, CycleType type);

@@ -9,7 +9,7 @@
 #include "core/fields.hpp"
 #include "core/kokkos_compat.hpp"
 #include "core/par_for.hpp"
-#include "core/pressure/disk_geometry.hpp"
+#include "core/pressure/bench_metric.hpp"
 #include "core/pressure/poisson_mms.hpp"
 #include "kernels/multigrid/multigrid_ops.hpp"
 
@@ -78,8 +78,10 @@ TEST_CASE("cut-cell operator: walls close, fluxes telescope, symmetric, constant
   for (int dim : {2, 3}) {
     const int n = 40;
     const Grid g = make_global_grid(dim, {{n, n, n / 2}}, 1.0 / n, {{-0.5, -0.5, 0.0}}, 1);
-    pressure::DiscSpec d;
-    const PoissonMetric m = pressure::make_disc_metric(g, d);
+    DrumShape shape;
+    shape.radius = 0.5;
+    shape.z_end = dim == 3 ? 0.5 : 0.0;
+    const PoissonMetric m = pressure::poisson_metric(build_drum_geometry(g, shape));
     PoissonCoef A = make_coef(g);
     face_coefficients(g, m, BoxBoundary(), jump_density(g), false, A);
     const ScalarField x = random_field(g, 7), yv = random_field(g, 11), ax = make_cell_field(g, "ax"),
@@ -104,10 +106,12 @@ TEST_CASE("cut-cell operator: walls close, fluxes telescope, symmetric, constant
 TEST_CASE("exact disc area: sum of kappa h^2 is pi R^2", "[poisson][unit]") {
   for (int n : {16, 64, 256}) {
     const Grid g = make_global_grid(2, {{n, n, 1}}, 1.0 / n, {{-0.5, -0.5, 0.0}}, 1);
-    pressure::DiscSpec d;
+    DrumShape shape;
+    shape.radius = 0.5;
+    const pressure::DiscMetric d{make_drum_metric(g, shape), true};
     double s = 0;
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) s += pressure::disc_kappa(g, d, i, j) / (double(n) * n);
+      for (int i = 0; i < n; ++i) s += d.column_kappa(i, j) / (double(n) * n);
     CHECK(s == Approx(std::acos(-1.0) * 0.25).epsilon(1e-13));
   }
   CHECK(pressure::disc_fill_line(0.314, 0.5) == Approx(-0.148287493809811).epsilon(1e-13));
@@ -181,5 +185,9 @@ TEST_CASE("pressure solver rejects bad layouts", "[poisson][unit]") {
   const Grid g = make_global_grid(2, {{8, 8, 1}}, 0.1, {{0, 0, 0}}, 0);
   const int nb[3][2] = {{MPI_PROC_NULL, MPI_PROC_NULL}, {MPI_PROC_NULL, MPI_PROC_NULL}, {MPI_PROC_NULL, MPI_PROC_NULL}};
   CHECK_THROWS_AS(pressure::PoissonSolver(MPI_COMM_SELF, g, nb, PoissonMetric(), BoxBoundary()), std::invalid_argument);
-  CHECK_THROWS_AS(pressure::split_blocks(MPI_COMM_SELF, g, {{2, 1, 1}}, BoxBoundary()), std::invalid_argument);
+  const Grid g1 = make_global_grid(2, {{8, 8, 1}}, 0.1, {{0, 0, 0}}, 1);
+  const Decomposition dec(MPI_COMM_SELF, g1);
+  BoxBoundary periodic_x;
+  periodic_x.side[0][0] = periodic_x.side[0][1] = pressure::BoundaryType::periodic;
+  CHECK_THROWS_AS(pressure::PoissonSolver(dec, PoissonMetric(), periodic_x), std::invalid_argument);
 }
