@@ -1,0 +1,170 @@
+#include "core/stepper/stepper.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/par_for.hpp"
+#include "core/pressure/bench_metric.hpp"
+#include "kernels/rheology/strain_rate.hpp"
+
+namespace drum {
+
+StepperOptions stepper_options(const Scene& scene) {
+  StepperOptions o;
+  o.co = scene.time.co;
+  o.dt_max = scene.time.dt_max;
+  o.poisson_tol = scene.solver.poisson_tol;
+  o.viscous_tol = scene.solver.viscous_tol;
+  return o;
+}
+
+rheology::MixtureParams mixture_params(const Scene& scene) {
+  rheology::MixtureParams m;
+  const auto& mt = scene.material;
+  m.g1 = rheology::GrainParams{mt.rho_p, mt.d_p, mt.mu_s, mt.mu_2, mt.i0, mt.eta_max};
+  m.g2 = m.g1;
+  if (scene.species2) {
+    const Species& s2 = *scene.species2;
+    m.g2 = rheology::GrainParams{s2.rho_p, s2.d_p, s2.mu_s, s2.mu_2, mt.i0, mt.eta_max};
+  }
+  m.phi = mt.phi;
+  m.rho_air = scene.air.rho;
+  m.eta_air = scene.air.eta;
+  return m;
+}
+
+Stepper::Stepper(DrumSetup& s, const Scene& scene)
+    : Stepper(s, stepper_options(scene), mixture_params(scene), scene.drum.omega) {}
+
+namespace {
+const Grid& checked_2d(const DrumSetup& s) {
+  if (s.local().dim != 2) throw std::invalid_argument("Stepper: only 2D scenes are implemented (grid.dim = 2)");
+  return s.local();
+}
+}  // namespace
+
+Stepper::Stepper(DrumSetup& s, const StepperOptions& opt, const rheology::MixtureParams& mix, Real omega)
+    : s_(s), opt_(opt), mix_(mix), omega_(omega), vof_(*s.dec, s.geom.kappa, s.geom.aperture),
+      visc_(*s.dec, viscous::drum_domain(s.shape.radius, omega, s.shape.cx, s.shape.cy)) {
+  const Grid& g = checked_2d(s);
+  pressure::MgOptions mg;
+  mg.tol = opt.poisson_tol;
+  mg.max_iterations = opt.poisson_max_iterations;
+  poisson_ = std::make_unique<pressure::PoissonSolver>(*s.dec, pressure::poisson_metric(s.geom),
+                                                       pressure::BoxBoundary{}, mg);
+  rho_ = make_cell_field(g, "stepper::rho");
+  eta_ = make_cell_field(g, "stepper::eta");
+  gd_ = make_cell_field(g, "stepper::gd");
+  q_ = make_cell_field(g, "stepper::q");
+  div_ = make_cell_field(g, "stepper::div");
+  air_w_ = make_cell_field(g, "stepper::air_w");
+  rho_f_ = FaceField(g, "stepper::rho_f");
+  beta_f_ = FaceField(g, "stepper::beta_f");
+  rhs_ = FaceField(g, "stepper::rhs");
+}
+
+momentum::Couplings Stepper::couplings() const {
+  momentum::Couplings c;
+  for (int f = 0; f < 2; ++f) c.c[f] = poisson_->level(0).A.c[f];
+  return c;
+}
+
+// Step 3: rho (all cells), rho_f, beta_f, eta from |gd|(u) and p; the
+// Poisson and viscous operators follow.
+void Stepper::update_properties() {
+  const Grid& g = s_.local();
+  State& st = s_.state;
+  vof_.fill_ghosts(st.alpha);
+  if (st.bidisperse()) vof_.fill_ghosts(st.c);
+  rheology::compute_density(g, mix_, st.alpha, st.c, rho_);
+  momentum::face_density(g, rho_, rho_f_, beta_f_);
+  rheology::strain_rate(g, st.u, gd_);
+  rheology::compute_viscosity(g, mix_, st.alpha, st.c, gd_, st.p, eta_);
+  poisson_->set_beta(beta_f_.comp);
+  visc_.update(rho_f_, eta_);
+}
+
+Real Stepper::time_step() const {
+  const Real umax = s_.dec->max(momentum::max_abs(s_.local(), s_.state.u, s_.geom.aperture));
+  const Real h = s_.local().h;
+  Real dt = opt_.dt_max;
+  if (umax > 0) dt = std::min(dt, opt_.co * h / umax);
+  if (omega_ != 0) dt = std::min(dt, opt_.co * h / (std::fabs(omega_) * s_.shape.radius));
+  return dt;
+}
+
+// Step 5: L q = div u / dt, u -= dt beta grad q, p += q, gauge, halos.
+pressure::SolveStats Stepper::project(Real dt) {
+  const Grid& g = s_.local();
+  State& st = s_.state;
+  momentum::divergence_rhs(g, st.u, s_.geom.kappa, s_.geom.aperture, dt, div_);
+  Kokkos::deep_copy(q_, Real(0));
+  const pressure::SolveStats ps = poisson_->solve(div_, q_);
+  s_.dec->exchange(q_);
+  momentum::correct_velocity(g, st.u, q_, beta_f_, couplings(), dt);
+  const ScalarField p = st.p, q = q_;
+  par_for("stepper::add_pressure", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { p(i, j, k) += q(i, j, k); });
+  set_gauge();
+  s_.dec->exchange(st.p);
+  s_.dec->exchange(st.u);
+  return ps;
+}
+
+// Pure-air cells (alpha = 0) weighted by their open volume; a drum without
+// air falls back to the mean over all open cells.
+void Stepper::set_gauge() {
+  const Grid& g = s_.local();
+  const ScalarField a = s_.state.alpha, kappa = s_.geom.kappa, w = air_w_;
+  const Real air = s_.dec->sum(par_sum("stepper::air_weight", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    const Real v = a(i, j, k) <= 0 ? kappa(i, j, k) : Real(0);
+    w(i, j, k) = v;
+    return v;
+  }));
+  if (!(air > 0)) Kokkos::deep_copy(w, kappa);
+  poisson_->shift_to_zero_mean(s_.state.p, w);
+}
+
+pressure::SolveStats Stepper::initialise_pressure() {
+  const Grid& g = s_.local();
+  State& st = s_.state;
+  s_.dec->exchange(st.u);
+  s_.dec->exchange(st.p);
+  update_properties();
+  // rhs_ holds the acceleration a; projecting a with "dt" = 1 gives the q
+  // with beta grad q = the gradient part of a.
+  momentum::explicit_acceleration(g, st.u, st.p, rho_f_, couplings(), -opt_.gravity, rhs_);
+  s_.dec->exchange(rhs_);
+  momentum::divergence_rhs(g, rhs_, s_.geom.kappa, s_.geom.aperture, 1, div_);
+  Kokkos::deep_copy(q_, Real(0));
+  const pressure::SolveStats ps = poisson_->solve(div_, q_);
+  const ScalarField p = st.p, q = q_;
+  par_for("stepper::add_pressure", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { p(i, j, k) += q(i, j, k); });
+  set_gauge();
+  s_.dec->exchange(st.p);
+  initialised_ = true;
+  return ps;
+}
+
+StepStats Stepper::step() {
+  if (!initialised_) initialise_pressure();
+  const Grid& g = s_.local();
+  State& st = s_.state;
+  StepStats out;
+  out.dt = time_step();
+  out.vof_substeps = vof_.advect(st.alpha, st.c, st.u, out.dt).substeps;
+  update_properties();
+  momentum::momentum_rhs(g, st.u, st.p, rho_f_, couplings(), -opt_.gravity, out.dt, rhs_);
+  const viscous::SolveStats vs = visc_.solve(st.u, rhs_, out.dt, opt_.viscous_tol, opt_.viscous_max_cycles);
+  out.viscous_iterations = vs.iterations;
+  out.viscous_residual = vs.final_residual;
+  const pressure::SolveStats ps = project(out.dt);
+  out.poisson_iterations = ps.iterations;
+  out.poisson_residual = ps.final_residual;
+  out.max_u = s_.dec->max(momentum::max_abs(g, st.u, s_.geom.aperture));
+  out.nonfinite = long(s_.dec->sum(Real(momentum::count_nonfinite(g, st.u, st.p))));
+  st.t += out.dt;
+  st.step += 1;
+  return out;
+}
+
+}  // namespace drum

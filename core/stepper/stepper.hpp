@@ -1,0 +1,82 @@
+// The 2D fractional-step time step of the drum (DESIGN.md §2, first cut):
+//
+//   1. dt = min(Co h / max|u|, Co h / (|Omega| R), dt_max)
+//   2. VoF advection of alpha (and c) with the divergence-free u^n
+//   3. rho, eta from the new alpha; eta from |gd|(u^n) and p^n (lagged)
+//   4. predictor (rho_f/dt) u* - div(2 eta D u*) = rho_f (u^n/dt - u^n.grad u^n)
+//      + rho_f g - grad p^n   (implicit viscous solve, incremental pressure)
+//   5. L q = div u*/dt, u = u* - dt beta_f grad q, p = p^n + q, gauge: the
+//      volume-weighted mean of p over pure-air cells is 0 (all open cells
+//      when there is no air)
+// Gravity and pressure share the face density and the gradient on the coupled
+// faces, and p^0 is the projection of the initial acceleration, so a bed at
+// rest with a flat interface stays at rest to round-off. docs/stepper.md
+// lists what this first cut leaves out (momentum advection consistent with
+// the VoF mass fluxes, 3D).
+#pragma once
+
+#include <memory>
+
+#include "core/pressure/poisson_solver.hpp"
+#include "core/run/drum_setup.hpp"
+#include "core/viscous/viscous_solver.hpp"
+#include "core/vof/advect_vof.hpp"
+#include "kernels/momentum/momentum_ops.hpp"
+#include "kernels/rheology/compute_viscosity.hpp"
+
+namespace drum {
+
+struct StepStats {
+  Real dt = 0;
+  int vof_substeps = 0;
+  int poisson_iterations = 0;
+  Real poisson_residual = 0;
+  int viscous_iterations = 0;
+  Real viscous_residual = 0;
+  Real max_u = 0;     // max |u_f| over the faces after the step (global)
+  long nonfinite = 0;  // NaN/inf values of u and p after the step (global)
+};
+
+struct StepperOptions {
+  Real co = 0.8, dt_max = 0.01;
+  Real gravity = 9.81;
+  Real poisson_tol = 1e-8, viscous_tol = 1e-8;
+  int poisson_max_iterations = 200, viscous_max_cycles = 100;
+};
+StepperOptions stepper_options(const Scene& scene);
+rheology::MixtureParams mixture_params(const Scene& scene);
+
+class Stepper {
+ public:
+  // s must outlive the stepper (its Decomposition, geometry and state are used in place).
+  Stepper(DrumSetup& s, const Scene& scene);
+  Stepper(DrumSetup& s, const StepperOptions& opt, const rheology::MixtureParams& mix, Real omega);
+
+  // p from the projection of the initial acceleration (done by the first step).
+  pressure::SolveStats initialise_pressure();
+  StepStats step();
+  Real time_step() const;  // step 1, global
+  Real granular_volume() const { return vof_.granular_volume(s_.state.alpha); }
+  const vof::VofAdvector& vof() const { return vof_; }
+  const ScalarField& density() const { return rho_; }
+  const ScalarField& viscosity() const { return eta_; }
+
+ private:
+  DrumSetup& s_;
+  StepperOptions opt_;
+  rheology::MixtureParams mix_;
+  Real omega_;
+  bool initialised_ = false;
+  vof::VofAdvector vof_;
+  viscous::ViscousSolver visc_;
+  std::unique_ptr<pressure::PoissonSolver> poisson_;
+  ScalarField rho_, eta_, gd_, q_, div_, air_w_;
+  FaceField rho_f_, beta_f_, rhs_;
+
+  void update_properties();
+  momentum::Couplings couplings() const;
+  pressure::SolveStats project(Real dt);
+  void set_gauge();
+};
+
+}  // namespace drum

@@ -1,0 +1,138 @@
+// The 2D time step (core/stepper): a bed at rest stays at rest to round-off
+// (gravity/pressure balance), a rigid rotation of one fluid stays rigid, and
+// a short santos run stays finite, conservative, bounded and rolls the bed
+// towards x > 0.
+#include <catch2/catch.hpp>
+#include <mpi.h>
+
+#include <cmath>
+
+#include "core/kokkos_compat.hpp"
+#include "core/par_for.hpp"
+#include "core/scene/scene.hpp"
+#include "core/stepper/stepper.hpp"
+
+using namespace drum;
+
+namespace {
+
+Scene santos_2d(int cells, Real omega, Real fill) {
+  const std::vector<SceneOverride> o = {{"grid.dim", "2"},
+                                        {"grid.cells", std::to_string(cells)},
+                                        {"drum.omega", std::to_string(omega)},
+                                        {"drum.fill", std::to_string(fill)}};
+  return load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR));
+}
+
+// Granular centre of mass x (sum kappa alpha x / sum kappa alpha), global.
+Real bed_centre_x(const DrumSetup& s) {
+  const Grid g = s.local();
+  const ScalarField a = s.state.alpha, kappa = s.geom.kappa;
+  const Real m = s.dec->sum(par_sum("test::bed_mass", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    return kappa(i, j, k) * a(i, j, k);
+  }));
+  const Real mx = s.dec->sum(par_sum("test::bed_moment", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    return kappa(i, j, k) * a(i, j, k) * g.cell_centre(0, i);
+  }));
+  return mx / m;
+}
+
+// max over open faces of |u - Omega x r|, global.
+Real max_deviation(const DrumSetup& s, const FaceField& rigid) {
+  Real m = 0;
+  for (int f = 0; f < 2; ++f) {
+    const ScalarField u = s.state.u[f], r = rigid[f], a = s.geom.aperture[f];
+    Real mf = 0;
+    par_reduce("test::deviation", s.local().faces(f), KOKKOS_LAMBDA(int i, int j, int k, Real& acc) {
+      const Real d = a(i, j, k) > 0 ? kmath::fabs(u(i, j, k) - r(i, j, k)) : Real(0);
+      if (d > acc) acc = d;
+    }, Kokkos::Max<Real>(mf));
+    m = std::max(m, mf);
+  }
+  return s.dec->max(m);
+}
+
+}  // namespace
+
+TEST_CASE("stepper: half-filled drum at rest stays at rest", "[stepper][verification]") {
+  const Scene scene = santos_2d(32, 0, 0.5);
+  DrumSetup s = make_drum_setup(scene, MPI_COMM_WORLD);
+  Stepper st(s, scene);
+  const Real m0 = st.granular_volume();
+  Real umax = 0;
+  long bad = 0;
+  for (int n = 0; n < 200; ++n) {
+    const StepStats ss = st.step();
+    umax = std::max(umax, ss.max_u);
+    bad += ss.nonfinite;
+  }
+  INFO("max|u| over 200 steps " << umax);
+  CHECK(bad == 0);
+  CHECK(umax < 1e-10);
+  CHECK(std::fabs(st.granular_volume() - m0) <= 1e-12 * m0);
+  // The total pressure at the bottom is the bed's hydrostatic head rho_gp g R
+  // (air gauge 0): check the order of magnitude against p_max.
+  const auto p_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.p);
+  Real pmax = 0;
+  const Range3 c = s.local().cells();
+  for (int j = c.lo[1]; j < c.hi[1]; ++j)
+    for (int i = c.lo[0]; i < c.hi[0]; ++i) pmax = std::max(pmax, Real(p_h(i, j, 0)));
+  pmax = s.dec->max(pmax);
+  const Real head = scene.material.phi * scene.material.rho_p * 9.81 * scene.drum.radius;
+  INFO("p_max " << pmax << " head " << head);
+  CHECK(pmax > 0.9 * head);
+  CHECK(pmax < 1.05 * head);
+}
+
+TEST_CASE("stepper: one fluid in solid-body rotation stays rigid", "[stepper][verification]") {
+  const Scene scene = santos_2d(32, 1.45, 0.5);
+  DrumSetup s = make_drum_setup(scene, MPI_COMM_WORLD);
+  rheology::MixtureParams mix = mixture_params(scene);
+  mix.g1.rho_p = mix.g2.rho_p = mix.rho_air / mix.phi;  // one density: alpha is a passive tracer
+  const viscous::ViscousDomain dom = viscous::drum_domain(s.shape.radius, 1.45, s.shape.cx, s.shape.cy);
+  FaceField rigid(s.local(), "rigid");
+  viscous::rigid_motion(s.local(), dom, rigid);
+  for (int f = 0; f < 2; ++f) Kokkos::deep_copy(s.state.u[f], rigid[f]);
+  Stepper st(s, stepper_options(scene), mix, 1.45);
+  const Real d0 = max_deviation(s, rigid);
+  Real dmax = 0;
+  for (int n = 0; n < 50; ++n) {
+    const StepStats ss = st.step();
+    CHECK(ss.nonfinite == 0);
+    dmax = std::max(dmax, max_deviation(s, rigid));
+  }
+  INFO("initial deviation " << d0 << " max deviation over 50 steps " << dmax);
+  CHECK(dmax < 1e-10);
+}
+
+TEST_CASE("stepper: short santos 2D run rolls the bed", "[stepper][verification]") {
+  const Scene scene = santos_2d(32, 1.45, 0.314);
+  DrumSetup s = make_drum_setup(scene, MPI_COMM_WORLD);
+  Stepper st(s, scene);
+  const Real m0 = st.granular_volume(), x0 = bed_centre_x(s);
+  long bad = 0;
+  int steps = 0, pit = 0, vit = 0;
+  Real pres = 0, vres = 0;
+  while (s.state.t < 0.5 - 1e-12) {
+    const StepStats ss = st.step();
+    bad += ss.nonfinite;
+    ++steps;
+    pit = std::max(pit, ss.poisson_iterations);
+    vit = std::max(vit, ss.viscous_iterations);
+    pres = std::max(pres, ss.poisson_residual);
+    vres = std::max(vres, ss.viscous_residual);
+  }
+  Real lo = 0, hi = 0;
+  st.vof().bounds(s.state.alpha, lo, hi);
+  const Real x1 = bed_centre_x(s);
+  INFO("steps " << steps << " max poisson it " << pit << " res " << pres << " max viscous it " << vit << " res "
+                << vres << " alpha [" << lo << ", " << hi << "] mass drift "
+                << (st.granular_volume() - m0) / m0 << " bed x " << x0 << " -> " << x1);
+  CHECK(bad == 0);
+  CHECK(std::fabs(st.granular_volume() - m0) <= 1e-10 * m0);
+  CHECK(lo >= -1e-12);
+  CHECK(hi <= 1 + 1e-12);
+  CHECK(x1 > x0 + 1e-4);
+  CHECK(pres <= 1e-8);
+  CHECK(vres <= 1e-8);
+}
