@@ -35,6 +35,7 @@ void VofAdvector::allocate() {
   plic_ = make_plic(g_);
   a_work_ = make_cell_field(g_, "vof::alpha_work");
   cc_ = make_cell_field(g_, "vof::cc");
+  if (cut_) room_ = make_cell_field(g_, "vof::room");
 }
 
 void VofAdvector::fill_ghosts(const ScalarField& f) const {
@@ -50,14 +51,13 @@ void VofAdvector::fill_ghosts(const ScalarField& f) const {
 
 // Per sweep the WY update stays in [0, 1] when neither the volume entering
 // nor the volume leaving a cell exceeds half its (group) volume; on uncut
-// cells that is |u| dt / h <= 1/2. Slaves count with the group's least
-// volume kappa_merge (docs/vof.md).
+// cells that is |u| dt / h <= 1/2. A merge group counts as one cell (its
+// open volume, the flow through all its members' faces; docs/vof.md).
 Real VofAdvector::max_cfl(const FaceField& u, Real dt) const {
   Real m = 0;
   const BoxMetric box;
   for (int a = 0; a < g_.dim; ++a) {
     const ScalarField ua = u[a];
-    const int ei = a == 0, ej = a == 1, ek = a == 2;
     Real ma = 0;
     if (!cut_) {
       par_reduce("vof::max_cfl", g_.faces(a), KOKKOS_LAMBDA(const int i, const int j, const int k, Real& acc) {
@@ -66,15 +66,11 @@ Real VofAdvector::max_cfl(const FaceField& u, Real dt) const {
       }, Kokkos::Max<Real>(ma));
     } else {
       const CutMetric met = met_;
-      const Real km = opt_.kappa_merge;
       par_reduce("vof::max_cfl_cut", g_.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k, Real& acc) {
         const int code = met.owner(i, j, k);
-        if (code == kClosed) return;
-        const Real V = code == kSelf || code == kSelf + 100 ? met.kappa(i, j, k) : kmath::max(met.kappa(i, j, k), km);
-        const Real ql = ua(i, j, k) * met.aperture(a, i, j, k);
-        const Real qh = ua(i + ei, j + ej, k + ek) * met.aperture(a, i + ei, j + ej, k + ek);
-        const Real in = kmath::max(ql, Real(0)) + kmath::max(-qh, Real(0));
-        const Real out = kmath::max(-ql, Real(0)) + kmath::max(qh, Real(0));
+        if (code != kSelf && code != kSelf + 100) return;  // slaves count in their master's group
+        Real V, in, out;
+        group_flow(met, ua, a, i, j, k, V, in, out);
         const Real v = kmath::max(in, out) / V;
         if (v > acc) acc = v;
       }, Kokkos::Max<Real>(ma));
@@ -127,6 +123,9 @@ void VofAdvector::substep(ScalarField& a_cur, ScalarField& a_nxt, ScalarField& q
     f.u = u[axis];
     if (species) { f.q = q_cur; f.q_new = q_nxt; f.c0 = c0_; }
     if (cut_) {
+      group_room(g_, met_, u[axis], axis, dt, room_);
+      dec_.exchange(room_);
+      f.room = room_;
       advect_sweep(g_, met_, plic_, f, axis, dt);
       dec_.exchange(a_nxt);
       if (species) dec_.exchange(q_nxt);

@@ -62,7 +62,7 @@ class VofAdvector {
   long merged_ = 0;
   long steps_ = 0;
   Plic plic_;
-  ScalarField a_work_, q_a_, q_b_, cc_, c0_;
+  ScalarField a_work_, q_a_, q_b_, cc_, c0_, room_;
 
   void allocate();
   Real max_cfl(const FaceField& u, Real dt) const;

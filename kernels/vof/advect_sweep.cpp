@@ -12,7 +12,8 @@ namespace {
 template <int D, class Metric>
 KOKKOS_INLINE_FUNCTION void face_flux(const Metric& met, const ScalarField& u, const ScalarField& alpha,
                                       const ScalarField& q, const ScalarField& m0, const ScalarField& m1,
-                                      const ScalarField& m2, const ScalarField& pa, int axis, Real cfl_scale,
+                                      const ScalarField& m2, const ScalarField& pa, const ScalarField& room,
+                                      int axis, Real cfl_scale,
                                       int i, int j, int k, Real& Q, Real& F, Real& Fq) {
   const Real s = u(i, j, k) * cfl_scale;  // |u| dt / h with sign
   Q = s * met.aperture(axis, i, j, k);
@@ -27,19 +28,13 @@ KOKKOS_INLINE_FUNCTION void face_flux(const Metric& met, const ScalarField& u, c
     const Real m[3] = {m0(di, dj, dk), m1(di, dj, dk), D == 3 ? m2(di, dj, dk) : Real(0)};
     g = slab_fraction<D>(m, pa(di, dj, dk), axis, up ? s : -s, up);
   }
-  if (Metric::cut) {
-    // The PLIC of a cut cell is that of the whole cell (docs/vof.md), so its
-    // slabs need not hold what the open part holds: limit the donor's
-    // outgoing grains and air of this sweep to its content (group volume for
-    // merged cells), which keeps the update bounded.
-    const int ei = axis == 0, ej = axis == 1, ek = axis == 2;
-    const Real ql = u(di, dj, dk) * met.aperture(axis, di, dj, dk);
-    const Real qh = u(di + ei, dj + ej, dk + ek) * met.aperture(axis, di + ei, dj + ej, dk + ek);
-    const Real qout = (kmath::max(-ql, Real(0)) + kmath::max(qh, Real(0))) * cfl_scale;
-    const int code = met.owner_code(di, dj, dk);
-    const Real V = (code == kSelf || code == kSelf + 100) ? met.kappa(di, dj, dk)
-                                                          : kmath::max(met.kappa(di, dj, dk), met.kappa_merge);
-    if (qout > 0) g = kmath::clamp(g, kmath::max(Real(0), 1 - (1 - c) * V / qout), kmath::min(Real(1), c * V / qout));
+  if constexpr (Metric::cut) {
+    // The merge shares alpha over a group, so the group is the donor: limit
+    // this face's grains and air to the group's content times the face's
+    // share of the group's outflow (so the group never gives more than it
+    // holds, whatever the PLIC slab says near the wall).
+    const Real R = room(di, dj, dk);
+    g = kmath::clamp(g, kmath::max(Real(0), 1 - (1 - c) * R), kmath::min(Real(1), c * R));
   }
   F = g * Q;
   if (q.size() > 0) Fq = c > kPureEps ? (q(di, dj, dk) / c) * F : Real(0);
@@ -48,7 +43,7 @@ KOKKOS_INLINE_FUNCTION void face_flux(const Metric& met, const ScalarField& u, c
 template <int D, class Metric>
 void sweep(const Grid& g, const Metric& met, const Plic& plic, const SweepFields& f, int axis, Real dt) {
   const ScalarField alpha = f.alpha, q = f.q, an = f.alpha_new, qn = f.q_new, cc = f.cc, c0 = f.c0, u = f.u;
-  const ScalarField m0 = plic.m[0], m1 = plic.m[1], m2 = plic.m[2], pa = plic.a;
+  const ScalarField m0 = plic.m[0], m1 = plic.m[1], m2 = plic.m[2], pa = plic.a, room = f.room;
   const Real cfl_scale = dt / g.h;
   const bool species = q.size() > 0;
   const int ei = axis == 0, ej = axis == 1, ek = axis == 2;
@@ -60,8 +55,8 @@ void sweep(const Grid& g, const Metric& met, const Plic& plic, const SweepFields
       return;
     }
     Real Ql, Fl, Fql, Qh, Fh, Fqh;
-    face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, axis, cfl_scale, i, j, k, Ql, Fl, Fql);
-    face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, axis, cfl_scale, i + ei, j + ej, k + ek, Qh, Fh, Fqh);
+    face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, room, axis, cfl_scale, i, j, k, Ql, Fl, Fql);
+    face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, room, axis, cfl_scale, i + ei, j + ej, k + ek, Qh, Fh, Fqh);
     const Real dil = cc(i, j, k) * (Qh - Ql);
     const Real w = V * alpha(i, j, k) + (Fl - Fh) + dil;
     an(i, j, k) = Metric::cut ? w : w / V;
@@ -82,6 +77,17 @@ void advect_sweep(const Grid& g, const BoxMetric& met, const Plic& plic, const S
 void advect_sweep(const Grid& g, const CutMetric& met, const Plic& plic, const SweepFields& f, int axis, Real dt) {
   if (g.dim == 3) sweep<3>(g, met, plic, f, axis, dt);
   else sweep<2>(g, met, plic, f, axis, dt);
+}
+
+void group_room(const Grid& g, const CutMetric& met, const ScalarField& u, int axis, Real dt, const ScalarField& room) {
+  const Real cfl_scale = dt / g.h;
+  const CutMetric m = met;
+  par_for("vof::group_room", g.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+    Real V, in, out;
+    group_flow(m, u, axis, i, j, k, V, in, out);
+    out *= cfl_scale;
+    room(i, j, k) = out > 0 ? V / out : Real(1e30);
+  });
 }
 
 void merge_small_cells(const Grid& g, const CutMetric& met, const ScalarField& w, const ScalarField& w_q,

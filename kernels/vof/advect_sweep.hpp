@@ -29,10 +29,18 @@ struct SweepFields {
   ScalarField alpha_new, q_new;  // result (W for cut metrics)
   ScalarField cc, c0;            // frozen over the step (c0 empty without species)
   ScalarField u;                 // face velocity of the sweep axis
+  ScalarField room;              // cut metric: group_room of this sweep (ghosts exchanged)
 };
 
 void advect_sweep(const Grid& g, const BoxMetric& met, const Plic& plic, const SweepFields& f, int axis, Real dt);
 void advect_sweep(const Grid& g, const CutMetric& met, const Plic& plic, const SweepFields& f, int axis, Real dt);
+
+// Cut metric only: room = V_g / (outflow of the group in this sweep) per
+// cell, V_g and the outflow those of its merge group (vof_metric.hpp
+// group_flow): a donor face gives at most c room times its own outflow in
+// grains and (1 - c) room in air, so a group never gives more than it holds.
+// Interior cells only; exchange it before the sweep (identical on any rank count).
+void group_room(const Grid& g, const CutMetric& met, const ScalarField& u, int axis, Real dt, const ScalarField& room);
 
 // Cut metric only: alpha (and q) of every open cell from the W of its merge
 // group; reads W one layer around the cells (halo exchange W first).

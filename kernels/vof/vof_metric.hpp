@@ -12,6 +12,7 @@
 // (13 = itself, -1 = closed cell).
 #pragma once
 
+#include "core/kokkos_compat.hpp"
 #include "core/types.hpp"
 
 namespace drum::vof {
@@ -42,6 +43,55 @@ KOKKOS_INLINE_FUNCTION void unpack_offset(int code, int& p, int& q, int& r) {
   p = code % 3 - 1;
   q = (code / 3) % 3 - 1;
   r = code / 9 - 1;
+}
+
+// Open volume V (units of h^d) and the volumes entering and leaving (units
+// of h^d per unit cfl_scale) through the faces of family `axis` of the merge
+// group of cell (i, j, k): the group's own volume for boundedness, since the
+// merge shares alpha over the group (docs/vof.md). Faces between members
+// count too (a conservative over-estimate). Cells outside the storage are
+// skipped (a ghost group cut by the storage edge then counts less, which
+// only matters for ghost donors that no interior cell reads).
+KOKKOS_INLINE_FUNCTION void cell_flow(const CutMetric& met, const ScalarField& u, int axis, int i, int j, int k,
+                                      Real& in, Real& out) {
+  const int ei = axis == 0, ej = axis == 1, ek = axis == 2;
+  const Real ql = u(i, j, k) * met.aperture(axis, i, j, k);
+  const Real qh = u(i + ei, j + ej, k + ek) * met.aperture(axis, i + ei, j + ej, k + ek);
+  in = kmath::max(ql, Real(0)) + kmath::max(-qh, Real(0));
+  out = kmath::max(-ql, Real(0)) + kmath::max(qh, Real(0));
+}
+
+KOKKOS_INLINE_FUNCTION void group_flow(const CutMetric& met, const ScalarField& u, int axis, int i, int j, int k,
+                                       Real& V, Real& in, Real& out) {
+  const int code = met.owner(i, j, k);
+  if (code == kSelf || code == kClosed) {
+    V = code == kSelf ? met.kappa(i, j, k) : Real(0);
+    cell_flow(met, u, axis, i, j, k, in, out);
+    return;
+  }
+  int mi = i, mj = j, mk = k;
+  if (code != kSelf + 100) {
+    int p, q, r;
+    unpack_offset(code, p, q, r);
+    mi += p; mj += q; mk += r;
+  }
+  const int nx = int(met.owner.extent(0)), ny = int(met.owner.extent(1)), nz = int(met.owner.extent(2));
+  const int rz = nz > 1 ? 1 : 0;
+  const int ei = axis == 0, ej = axis == 1, ek = axis == 2;
+  V = in = out = 0;
+  for (int r = -rz; r <= rz; ++r)
+    for (int q = -1; q <= 1; ++q)
+      for (int p = -1; p <= 1; ++p) {
+        const int ci = mi + p, cj = mj + q, ck = mk + r;
+        if (ci < 0 || cj < 0 || ck < 0 || ci + ei >= nx || cj + ej >= ny || ck + ek >= nz) continue;
+        const bool member = (p == 0 && q == 0 && r == 0) || met.owner(ci, cj, ck) == (1 - p) + 3 * (1 - q) + 9 * (1 - r);
+        if (!member) continue;
+        Real a, b;
+        cell_flow(met, u, axis, ci, cj, ck, a, b);
+        V += met.kappa(ci, cj, ck);
+        in += a;
+        out += b;
+      }
 }
 
 }  // namespace drum::vof

@@ -2,7 +2,7 @@
 // x = 0) carried by rigid rotation for 1000 steps at Courant 0.8, so the
 // interface and the species boundary cross the cut cells and the merged
 // small cells many times. Total volume conserved to 1e-12 and 1 and N ranks
-// identical; bounds and species near the wall are still open (validation).
+// identical; alpha within 1e-12 of [0, 1] and the species volume conserved.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -75,14 +75,15 @@ TEST_CASE("VoF conserves volume through cut cells over 1000 steps", "[vof][unit]
   delete dec;
 }
 
-// OPEN (docs/vof.md): near the wall the PLIC is that of the whole cell, and
-// alpha overshoots [0, 1] by ~1e-2 there, which also leaks species volume
-// where alpha < 0. Kept as a failing validation test until fixed.
-TEST_CASE("VoF through cut cells stays bounded and conserves species", "[vof][validation]") {
+// Bounds and species need the merge group treated as one donor (group_room):
+// limiting each cell against its own volume let groups overshoot by ~1e-2.
+TEST_CASE("VoF through cut cells stays bounded and conserves species", "[vof][unit]") {
   ScalarField a;
   Decomposition* dec = nullptr;
   const CutRun r = run_cut(32, 1000, MPI_COMM_SELF, &a, &dec);
   INFO("species " << r.s0 << " -> " << r.s1 << ", alpha in [" << r.lo << ", " << r.hi << "]");
+  WARN("cut cells: species drift " << std::fabs(r.s1 - r.s0) / r.m0 << ", mass drift " << std::fabs(r.m1 - r.m0) / r.m0
+                                   << ", alpha in [" << r.lo << ", 1 + " << r.hi - 1 << "]");
   CHECK(std::fabs(r.s1 - r.s0) < 1e-12 * r.m0);
   CHECK(r.lo >= -1e-12);
   CHECK(r.hi <= 1 + 1e-12);
