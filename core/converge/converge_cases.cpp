@@ -11,6 +11,7 @@ ConvergeCase make_poisson_mms_case();
 ConvergeCase make_vortex_case();
 ConvergeCase make_basilisk_rotate_case();
 ConvergeCase make_basilisk_reversed_case();
+ConvergeCase make_zalesak_case();
 
 const std::vector<ConvergeCase>& converge_cases() {
   static const std::vector<ConvergeCase> cases = [] {
@@ -19,6 +20,7 @@ const std::vector<ConvergeCase>& converge_cases() {
     v.push_back(make_vortex_case());
     v.push_back(make_basilisk_rotate_case());
     v.push_back(make_basilisk_reversed_case());
+    v.push_back(make_zalesak_case());
     return v;
   }();
   return cases;
