@@ -110,13 +110,13 @@ pressure::SolveStats Stepper::project(Real dt) {
   return ps;
 }
 
-// Pure-air cells (alpha = 0) weighted by their open volume; a drum without
+// Pure-air cells (alpha <= 1e-6) weighted by their open volume; a drum without
 // air falls back to the mean over all open cells.
 void Stepper::set_gauge() {
   const Grid& g = s_.local();
   const ScalarField a = s_.state.alpha, kappa = s_.geom.kappa, w = air_w_;
   const Real air = s_.dec->sum(par_sum("stepper::air_weight", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
-    const Real v = a(i, j, k) <= 0 ? kappa(i, j, k) : Real(0);
+    const Real v = a(i, j, k) <= Real(1e-6) ? kappa(i, j, k) : Real(0);  // VoF round-off leaves ~1e-17
     w(i, j, k) = v;
     return v;
   }));
