@@ -16,15 +16,35 @@
 
 namespace drum {
 
+namespace {
+
+// Replaces the flat bed by the checkpoint's state; a checkpoint of another
+// scene, grid or a damaged file is bad input (status 2, one line).
+void restart_from(const std::string& dir, const Scene& scene, DrumSetup& s) {
+  try {
+    io::read_checkpoint(dir + "/checkpoint.h5", *s.dec, s.state, scene.canonical_toml());
+  } catch (const io::IoError& e) {
+    throw InputError(std::string("--restart ") + dir + ": " + e.what());
+  }
+  s.dec->exchange(s.state.alpha);
+  if (s.state.bidisperse()) s.dec->exchange(s.state.c);
+  s.dec->exchange(s.state.p);
+  s.dec->exchange(s.state.u);
+}
+
+}  // namespace
+
 int run_command(const RunOptions& o, MPI_Comm comm) {
   const double t0 = MPI_Wtime();
   const Scene& scene = o.scene;
   DrumSetup s = make_drum_setup(scene, comm);
   const bool root = s.dec->rank() == 0;
+  if (!o.restart_dir.empty()) restart_from(o.restart_dir, scene, s);
   if (root) io::ensure_directory(o.out_dir);
   MPI_Barrier(comm);
   const StateFigures fig = state_figures(s);
 
+  // Written only after the restart (if any) succeeded: bad input writes nothing.
   std::vector<io::NamedField> fields = {{"alpha", s.state.alpha}, {"p", s.state.p}, {"kappa", s.geom.kappa}};
   if (s.state.bidisperse()) fields.push_back({"c", s.state.c});
   io::SnapshotWriter snapshots(o.out_dir, *s.dec);
@@ -43,10 +63,10 @@ int run_command(const RunOptions& o, MPI_Comm comm) {
     tally.wall_time = MPI_Wtime() - t0;
     io::write_json(o.out_dir + "/summary.json", make_run_summary(scene, s, tally, fig, fig));
     std::fprintf(stderr,
-                 "drum_kokkos: built %s (%dD, %d x %d x %d cells, %ld open, fill %.10f); wrote the initial state to %s\n"
+                 "drum_kokkos: built %s (%dD, %d x %d x %d cells, %ld open, fill %.10f)%s; wrote the state to %s\n"
                  "drum_kokkos: time stepping is not yet available\n",
                  scene.name.c_str(), s.global.dim, s.global.n_global[0], s.global.n_global[1], s.global.n_global[2],
-                 s.geom.open_cells, fig.fill, o.out_dir.c_str());
+                 s.geom.open_cells, fig.fill, o.restart_dir.empty() ? "" : ", restored from its checkpoint", o.out_dir.c_str());
   }
   return 0;
 }
