@@ -12,12 +12,17 @@ namespace drum::pressure {
 
 namespace {
 
-void alloc_level(MgLevel& L) {
+// The finest level's x and b are the preconditioner's z and r (set per
+// call), so it allocates neither: every fine field costs first-touch page
+// faults, which dominate the setup.
+void alloc_level(MgLevel& L, bool own_xb = true) {
   for (int f = 0; f < L.g.dim; ++f) L.A.c[f] = make_face_field(L.g, f, "mg::c");
   L.A.dim = L.g.dim;
   L.mask = make_cell_field(L.g, "mg::mask");
-  L.x = make_cell_field(L.g, "mg::x");
-  L.b = make_cell_field(L.g, "mg::b");
+  if (own_xb) {
+    L.x = make_cell_field(L.g, "mg::x");
+    L.b = make_cell_field(L.g, "mg::b");
+  }
   L.r = make_cell_field(L.g, "mg::r");
 }
 
@@ -72,7 +77,7 @@ void PoissonSolver::init(const Grid& local, const LevelComm& fine) {
   MgLevel L0;
   L0.g = local;
   L0.comm = fine;
-  alloc_level(L0);
+  alloc_level(L0, false);
   levels_.push_back(L0);
   rho0_ = make_cell_field(local, "mg::rho");
   kappa_w_ = make_cell_field(local, "mg::kappa_w");
@@ -81,12 +86,9 @@ void PoissonSolver::init(const Grid& local, const LevelComm& fine) {
   p_ = make_cell_field(local, "mg::p");
   q_ = make_cell_field(local, "mg::q");
   z_ = make_cell_field(local, "mg::z");
-  if (metric_.has_cut_cells()) {  // own copy with a valid ghost layer (periodic sides)
-    ScalarField k = make_cell_field(local, "mg::kappa");
-    Kokkos::deep_copy(k, metric_.kappa);
-    levels_[0].comm.exchange(local, k);
-    metric_.kappa = k;
-  }
+  // A valid kappa ghost layer across block and periodic sides, in place: a
+  // consistent metric (CutCellGeometry) already holds these values there.
+  if (metric_.has_cut_cells()) levels_[0].comm.exchange(local, metric_.kappa);
   build_hierarchy();
 }
 

@@ -70,7 +70,8 @@ class PoissonSolver {
  public:
   // The block of d (any ghost depth >= 1); distributed levels exchange through
   // d, which must outlive the solver. metric: cut-cell kappa and apertures on
-  // d.local_grid() (empty: box), e.g. poisson_metric(CutCellGeometry).
+  // d.local_grid() (empty: box), e.g. poisson_metric(CutCellGeometry); the
+  // solver fills kappa's ghost layer from the neighbours in place.
   PoissonSolver(const Decomposition& d, const PoissonMetric& metric, const BoxBoundary& bc,
                 const MgOptions& opt = MgOptions());
   // A stand-alone block: local with neighbour ranks nb in comm (tests, one rank).

@@ -118,3 +118,32 @@ TEST_CASE("1, 2 and 4 ranks give the same drum pressure to 1e-10", "[multigrid][
     CHECK(diff <= 1e-10 * scale);
   }
 }
+
+// The benchmark system built on core/geometry (cut) and the staircase
+// generator reproduces POISSON.md §9: open cells exactly, ||b|| and p_l2 at
+// 1e-8 to 9 digits (the solvers there agree to 6e-11 relative).
+TEST_CASE("POISSON.md §9 reference values from the drum geometry", "[multigrid][unit]") {
+  struct Ref {
+    int dim, n;
+    bool cut;
+    long open;
+    double b_norm, p_l2;
+  };
+  const Ref refs[] = {{2, 256, false, 51468, 1.392379383271183e+02, 2.0389522622e+01},
+                      {2, 256, true, 51940, 1.391684992334935e+02, 2.0343396128e+01},
+                      {3, 64, true, 106624, 2.085188651149415e+02, 1.5364721767e+01}};
+  for (const Ref& ref : refs) {
+    pressure::BenchmarkSpec s;
+    s.dim = ref.dim;
+    s.n = ref.n;
+    s.cut = ref.cut;
+    pressure::MgOptions opt;
+    opt.tol = 1e-8 * 0.999;
+    const auto r = test::solve_benchmark(s, opt, MPI_COMM_WORLD);
+    if (rank_of(MPI_COMM_WORLD) != 0) continue;
+    CHECK(r.check.open_cells == ref.open);
+    CHECK(r.check.b_norm == Approx(ref.b_norm).epsilon(1e-12));
+    CHECK(r.check.p_l2 == Approx(ref.p_l2).epsilon(1e-9));
+    CHECK(r.check.relres <= 1e-8);
+  }
+}
