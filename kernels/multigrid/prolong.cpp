@@ -1,35 +1,58 @@
 // Cell-centred linear prolongation, renormalised over active coarse cells
 // (multigrid_ops.hpp). Along a refined axis the child s = 0 leans on the
 // lower coarse neighbour, s = 1 on the upper one, with weights 3/4 and 1/4.
+// The trip counts of the tensor loops are template parameters (1 or 2 per
+// axis): with runtime counts the compiler neither unrolls nor hoists the
+// weights, and this kernel ran at a tenth of STREAM.
 #include "core/par_for.hpp"
 #include "kernels/multigrid/multigrid_ops.hpp"
 
 namespace drum::mg {
 
-void prolong_add(const Transfer& t, const ScalarField& x_coarse, const ScalarField& mask_coarse,
-                 const ScalarField& x_fine, const ScalarField& mask_fine) {
-  const Int3 r = t.ratio, ngf = t.fine.ng, ngc = t.coarse.ng;
+namespace {
+
+template <int NX, int NY, int NZ>
+void prolong_add_n(const Transfer& t, const ScalarField& x_coarse, const ScalarField& mask_coarse,
+                   const ScalarField& x_fine, const ScalarField& mask_fine) {
+  const Int3 ngf = t.fine.ng, ngc = t.coarse.ng;
   par_for("mg::prolong_add", t.fine.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
     if (!(mask_fine(i, j, k) > 0)) return;
-    const int li[3] = {i - ngf[0], j - ngf[1], k - ngf[2]};
-    int C[3], D[3], n[3];
-    for (int a = 0; a < 3; ++a) {
-      C[a] = ngc[a] + li[a] / r[a];
-      D[a] = r[a] == 2 ? ((li[a] & 1) ? 1 : -1) : 0;
-      n[a] = r[a] == 2 ? 2 : 1;
-    }
+    const int li = i - ngf[0], lj = j - ngf[1], lk = k - ngf[2];
+    const int I = ngc[0] + (NX == 2 ? li / 2 : li), J = ngc[1] + (NY == 2 ? lj / 2 : lj),
+              K = ngc[2] + (NZ == 2 ? lk / 2 : lk);
+    const int DI = NX == 2 ? ((li & 1) ? 1 : -1) : 0, DJ = NY == 2 ? ((lj & 1) ? 1 : -1) : 0,
+              DK = NZ == 2 ? ((lk & 1) ? 1 : -1) : 0;
+    const Real w[2] = {Real(0.75), Real(0.25)};
     Real num = 0, den = 0;
-    for (int c = 0; c < n[2]; ++c)
-      for (int b = 0; b < n[1]; ++b)
-        for (int a = 0; a < n[0]; ++a) {
-          const int I = C[0] + a * D[0], J = C[1] + b * D[1], K = C[2] + c * D[2];
-          const Real w = (a ? Real(0.25) : Real(0.75)) * (b ? Real(0.25) : Real(0.75)) * (c ? Real(0.25) : Real(0.75));
-          const Real m = mask_coarse(I, J, K) * w;
-          num += m * x_coarse(I, J, K);
-          den += m;
+    for (int c = 0; c < NZ; ++c)
+      for (int b = 0; b < NY; ++b)
+        for (int a = 0; a < NX; ++a) {
+          const int ii = I + a * DI, jj = J + b * DJ, kk = K + c * DK;
+          const Real wm = (NX == 2 ? w[a] : Real(1)) * (NY == 2 ? w[b] : Real(1)) * (NZ == 2 ? w[c] : Real(1)) *
+                          mask_coarse(ii, jj, kk);
+          num += wm * x_coarse(ii, jj, kk);
+          den += wm;
         }
     if (den > 0) x_fine(i, j, k) += num / den;
   });
+}
+
+}  // namespace
+
+void prolong_add(const Transfer& t, const ScalarField& x_coarse, const ScalarField& mask_coarse,
+                 const ScalarField& x_fine, const ScalarField& mask_fine) {
+  const Int3 r = t.ratio;
+  const int code = (r[0] == 2 ? 1 : 0) + (r[1] == 2 ? 2 : 0) + (r[2] == 2 ? 4 : 0);
+  switch (code) {
+    case 0: prolong_add_n<1, 1, 1>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+    case 1: prolong_add_n<2, 1, 1>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+    case 2: prolong_add_n<1, 2, 1>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+    case 3: prolong_add_n<2, 2, 1>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+    case 4: prolong_add_n<1, 1, 2>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+    case 5: prolong_add_n<2, 1, 2>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+    case 6: prolong_add_n<1, 2, 2>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+    default: prolong_add_n<2, 2, 2>(t, x_coarse, mask_coarse, x_fine, mask_fine); break;
+  }
 }
 
 }  // namespace drum::mg
