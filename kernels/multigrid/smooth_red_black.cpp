@@ -1,23 +1,46 @@
 // One colour of red-black Gauss-Seidel. The x extent of the launch is
 // halved: each thread owns one cell of the colour in its row, so a GPU
-// wastes no lanes on the other colour and the row stays contiguous.
+// wastes no lanes on the other colour and the row stays contiguous. The
+// dimension is a template parameter so that the 3D kernel carries no
+// per-cell test of A.dim and the 2D kernel never touches c[2].
 #include "core/par_for.hpp"
 #include "kernels/multigrid/multigrid_ops.hpp"
 
 namespace drum::mg {
 
-void smooth_red_black(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour) {
+namespace {
+
+template <int DIM>
+void smooth_colour(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour) {
   const Range3 c = g.cells();
   Range3 half = c;
   half.lo[0] = 0;
   half.hi[0] = (c.extent(0) + 1) / 2;
   const int i0 = c.lo[0], i1 = c.hi[0];
-  const Grid gg = g;
+  const int p0 = g.global_index(0, i0) + colour - (g.ng[1] - g.offset[1]) - (g.ng[2] - g.offset[2]);
+  const ScalarField cx = A.c[0], cy = A.c[1], cz = A.c[2];
   par_for("mg::smooth_red_black", half, KOKKOS_LAMBDA(int ii, int j, int k) {
-    const int parity = (gg.global_index(0, i0) + gg.global_index(1, j) + gg.global_index(2, k) + colour) & 1;
-    const int i = i0 + 2 * ii + parity;
-    if (i < i1) x(i, j, k) = poisson::gauss_seidel_at(A, x, b, i, j, k);
+    const int i = i0 + 2 * ii + ((p0 + j + k) & 1);
+    if (i >= i1) return;
+    const Real w = cx(i, j, k), e = cx(i + 1, j, k), s = cy(i, j, k), n = cy(i, j + 1, k);
+    Real d = w + e + s + n;
+    Real r = w * x(i - 1, j, k) + e * x(i + 1, j, k) + s * x(i, j - 1, k) + n * x(i, j + 1, k);
+    if (DIM == 3) {
+      const Real lo = cz(i, j, k), hi = cz(i, j, k + 1);
+      d += lo + hi;
+      r += lo * x(i, j, k - 1) + hi * x(i, j, k + 1);
+    }
+    x(i, j, k) = d > 0 ? (b(i, j, k) + r) / d : Real(0);  // same sums, same order as gauss_seidel_at
   });
+}
+
+}  // namespace
+
+void smooth_red_black(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour) {
+  if (A.dim == 3)
+    smooth_colour<3>(g, A, x, b, colour);
+  else
+    smooth_colour<2>(g, A, x, b, colour);
 }
 
 }  // namespace drum::mg
