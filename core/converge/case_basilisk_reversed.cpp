@@ -23,6 +23,7 @@ vof::VofBoxCase basilisk_reversed_spec() {
   c.t_end = T;
   c.cfl = 0.5;
   c.dt_max = 0.1;
+  c.vof.normals = vof::Normals2D::height;  // docs/vof.md: best of the normals tried on both cases
   return c;
 }
 

@@ -20,6 +20,7 @@ vof::VofBoxCase basilisk_rotate_spec() {
   c.u0_max = 4;  // |u| = 8 |y| <= 4 on the faces of the box
   c.t_end = 0.785398;
   c.cfl = 0.5;
+  c.vof.normals = vof::Normals2D::height;  // docs/vof.md: best of the normals tried on both cases
   return c;
 }
 

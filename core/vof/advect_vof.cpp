@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "core/fields.hpp"
@@ -32,6 +33,8 @@ VofAdvector::VofAdvector(const Decomposition& dec, const ScalarField& kappa, con
 void VofAdvector::allocate() {
   if (!(opt_.cfl_max > 0 && opt_.cfl_max <= Real(0.5)))
     throw std::invalid_argument("vof: cfl_max must lie in (0, 0.5] (split PLIC is bounded only up to 1/2)");
+  if (g_.dim == 2 && needs_height_ghosts(opt_.normals) && (g_.ng[0] < 4 || g_.ng[1] < 4))
+    throw std::invalid_argument("vof: height normals need 4 ghost layers (the grid has " + std::to_string(g_.ng[0]) + ")");
   plic_ = make_plic(g_);
   a_work_ = make_cell_field(g_, "vof::alpha_work");
   cc_ = make_cell_field(g_, "vof::cc");
@@ -115,7 +118,7 @@ void VofAdvector::substep(ScalarField& a_cur, ScalarField& a_nxt, ScalarField& q
     Range3 r = g_.cells();
     r.lo[axis] -= 1;
     r.hi[axis] += 1;
-    reconstruct_plic(g_, r, a_cur, plic_);
+    reconstruct_plic(g_, r, a_cur, plic_, opt_.normals);
     SweepFields f;
     f.alpha = a_cur;
     f.alpha_new = a_nxt;

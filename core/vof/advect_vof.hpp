@@ -21,7 +21,13 @@ namespace drum::vof {
 struct VofOptions {
   Real cfl_max = Real(0.5);     // per sweep
   Real kappa_merge = Real(0.5);  // cut cells below this open fraction are merged
+  Normals2D normals = Normals2D::elvira;
 };
+
+// Height normals read 7-cell columns around the donor cells (one layer
+// outside the block): the grid needs 4 ghost layers for the result to be the
+// same on any rank count.
+inline bool needs_height_ghosts(Normals2D n) { return n == Normals2D::height || n == Normals2D::height_myc; }
 
 struct VofStats {
   int substeps = 0;

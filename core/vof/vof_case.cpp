@@ -12,7 +12,8 @@ VofCaseResult run_vof_box_case(const VofBoxCase& c, int n, MPI_Comm comm) {
   if (n < 8) throw std::invalid_argument("vof case: need at least 8 cells across, got " + std::to_string(n));
   const double t0 = MPI_Wtime();
   const Real h = (c.hi - c.lo) / n;
-  const Grid global = make_global_grid(2, {{n, n, 1}}, h, {{c.lo, c.lo, 0}});
+  const int ghosts = needs_height_ghosts(c.vof.normals) ? 4 : 2;
+  const Grid global = make_global_grid(2, {{n, n, 1}}, h, {{c.lo, c.lo, 0}}, ghosts);
   Decomposition dec(comm, global);
   const Grid& g = dec.local_grid();
   ScalarField alpha = make_cell_field(g, "alpha"), ref = make_cell_field(g, "alpha_exact");
@@ -20,7 +21,7 @@ VofCaseResult run_vof_box_case(const VofBoxCase& c, int n, MPI_Comm comm) {
   Kokkos::deep_copy(alpha, ref);
   FaceField u0(g, "u0"), u(g, "u");
   stream_velocity(g, u0, c.psi0);
-  VofAdvector vof(dec);
+  VofAdvector vof(dec, c.vof);
   vof.fill_ghosts(alpha);
   const Real mass0 = vof.granular_volume(alpha);
   // Like Basilisk's timestep(): dt from the CFL of the velocity at the start
@@ -29,15 +30,19 @@ VofCaseResult run_vof_box_case(const VofBoxCase& c, int n, MPI_Comm comm) {
   r.alpha_min = 1;
   r.alpha_max = 0;
   long steps = 0;
-  Real t = 0;
+  Real t = 0, previous = 0;
   while (t < c.t_end * (1 - 1e-14)) {
     const Real fa = c.f ? std::fabs(c.f(t)) : Real(1);
-    const Real dt_cfl = std::min(c.dt_max, c.cfl * h / (std::max(fa, Real(1e-6)) * c.u0_max));
+    Real dt_cfl = std::min(c.dt_max, c.cfl * h / (std::max(fa, Real(1e-6)) * c.u0_max));
+    if (c.basilisk_dt) {
+      if (dt_cfl > previous) dt_cfl = (previous + Real(0.1) * dt_cfl) / Real(1.1);
+      previous = dt_cfl;
+    }
     const Real left = c.t_end - t;
     const Real dt = left / std::ceil(left / dt_cfl * (1 - 1e-12));
     const FaceField* us = &u0;
     if (c.f) {
-      scale_velocity(g, u0, c.f(t + dt / 2), u);
+      scale_velocity(g, u0, c.f(c.basilisk_dt ? t : t + dt / 2), u);
       us = &u;
     }
     r.substeps += vof.advect(alpha, ScalarField(), *us, dt).substeps;

@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "core/converge/converge.hpp"
+#include "core/vof/advect_vof.hpp"
 #include "core/vof/vof_setup.hpp"
 
 namespace drum::vof {
@@ -22,6 +23,10 @@ struct VofBoxCase {
   Real t_end = 1;
   Real cfl = Real(0.5);         // dt = min(dt_max, cfl h / (|f(t)| u0_max)), landing on t_end
   Real dt_max = Real(1e30);
+  VofOptions vof;               // advection options (normal scheme)
+  // Basilisk's stepping (common.h timestep, reversed.c): u = f(t) u0 at the
+  // start of the step, dt grown at most as (previous + 0.1 dt_cfl) / 1.1.
+  bool basilisk_dt = false;
 };
 
 struct VofCaseResult {

@@ -14,9 +14,12 @@
 // under-resolved features). Exact for planes whose columns are complete.
 #pragma once
 
+#include "core/types.hpp"
 #include "kernels/vof/plic_point.hpp"
 
 namespace drum::vof {
+
+constexpr Real kPureEpsN = Real(1e-12);  // pure-cell threshold of the height ends
 
 KOKKOS_INLINE_FUNCTION int st_index(int p, int q, int r) { return (p + 1) + 3 * (q + 1) + 9 * (r + 1); }
 
@@ -92,6 +95,59 @@ KOKKOS_INLINE_FUNCTION void elvira_normal(const Real st[27], Real m[3]) {
   }
 }
 
+// 2D mixed Youngs-centred (Aulisa et al. 2007, as Basilisk's mycs): the
+// centred height-difference normal along the dominant column direction,
+// replaced by Youngs' gradient where Youngs is steeper than that direction
+// allows (the columns are truncated there).
+KOKKOS_INLINE_FUNCTION void myc2_normal(const Real st[27], Real m[3]) {
+  auto c = [&](int p, int q) { return st[st_index(p, q, 0)]; };
+  const Real ct = c(-1, 1) + c(0, 1) + c(1, 1), cb = c(-1, -1) + c(0, -1) + c(1, -1);
+  const Real cr = c(1, -1) + c(1, 0) + c(1, 1), cl = c(-1, -1) + c(-1, 0) + c(-1, 1);
+  Real mx = Real(0.5) * (cl - cr), my = Real(0.5) * (cb - ct);
+  const bool ydom = kmath::fabs(mx) <= kmath::fabs(my);
+  if (ydom) my = my > 0 ? Real(1) : Real(-1);
+  else mx = mx > 0 ? Real(1) : Real(-1);
+  Real my_[3];
+  youngs_normal<2>(st, my_);
+  const Real yx = my_[0], yy = my_[1];
+  if (ydom ? kmath::fabs(yx) > kmath::fabs(mx) * kmath::fabs(yy) : kmath::fabs(yy) > kmath::fabs(my) * kmath::fabs(yx)) {
+    mx = yx;
+    my = yy;
+  }
+  m[0] = mx;
+  m[1] = my;
+  m[2] = 0;
+}
+
+// 2D height-function normal (e.g. Cummins et al., Comput. Struct. 83, 2005):
+// along the axis `ax` that dominates a first estimate m, the grain heights
+// h(t) = sum_{s=-3..3} alpha over the 7-cell columns at t = -1, 0, 1 across;
+// m = (-h', sign) with h' = (h(1) - h(-1)) / 2, second-order accurate for a
+// smooth interface. Used only where the height is consistent: every column
+// starts full on the grain side and ends empty on the air side (and lies
+// inside the storage); returns false otherwise (thin or folded features).
+KOKKOS_INLINE_FUNCTION bool height_normal(const ScalarField& alpha, int i, int j, int k, Real m[3]) {
+  const int ax = kmath::fabs(m[1]) >= kmath::fabs(m[0]) ? 1 : 0, tr = 1 - ax;
+  const int sgn = m[ax] > 0 ? 1 : -1;  // grains on the lower side along ax when m[ax] > 0
+  const int nx = int(alpha.extent(0)), ny = int(alpha.extent(1));
+  Real h[3];
+  for (int t = -1; t <= 1; ++t) {
+    h[t + 1] = 0;
+    for (int s = -3; s <= 3; ++s) {
+      const int ci = i + (ax == 0 ? s : t), cj = j + (ax == 1 ? s : t);
+      if (ci < 0 || cj < 0 || ci >= nx || cj >= ny) return false;
+      const Real v = alpha(ci, cj, k);
+      if (s == -3 * sgn && v < 1 - kPureEpsN) return false;
+      if (s == 3 * sgn && v > kPureEpsN) return false;
+      h[t + 1] += v;
+    }
+  }
+  m[ax] = Real(sgn);
+  m[tr] = -Real(0.5) * (h[2] - h[0]);
+  m[2] = 0;
+  return true;
+}
+
 // Centred-column candidate with columns along axis `ax` (3D).
 KOKKOS_INLINE_FUNCTION void column_normal(const Real st[27], int ax, Real m[3]) {
   const int a1 = (ax + 1) % 3, a2 = (ax + 2) % 3;
@@ -131,9 +187,12 @@ KOKKOS_INLINE_FUNCTION void myc_normal(const Real st[27], Real m[3]) {
   }
 }
 
-template <int D>
+// S (2D only): 0 ELVIRA + LVIRA polish, 1 mixed Youngs-centred (2: ELVIRA
+// here, heights replace it in the caller where consistent).
+template <int D, int S = 0>
 KOKKOS_INLINE_FUNCTION void interface_normal(const Real st[27], Real m[3]) {
-  if (D == 2) elvira_normal(st, m);
+  if (D == 2 && (S == 1 || S == 3)) myc2_normal(st, m);
+  else if (D == 2) elvira_normal(st, m);
   else myc_normal(st, m);
   const Real s = l1(m);
   if (s > 0) for (int k = 0; k < 3; ++k) m[k] /= s;

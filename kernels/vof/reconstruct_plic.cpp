@@ -15,7 +15,7 @@ Plic make_plic(const Grid& g) {
 
 namespace {
 
-template <int D>
+template <int D, int S>
 void reconstruct(const Range3& r, const ScalarField& alpha, const Plic& plic) {
   const ScalarField m0 = plic.m[0], m1 = plic.m[1], m2 = plic.m[2], pa = plic.a;
   par_for("vof::reconstruct_plic", r, KOKKOS_LAMBDA(const int i, const int j, const int k) {
@@ -28,7 +28,11 @@ void reconstruct(const Range3& r, const ScalarField& alpha, const Plic& plic) {
       for (int dr = rlo; dr <= rhi; ++dr)
         for (int dq = -1; dq <= 1; ++dq)
           for (int dp = -1; dp <= 1; ++dp) st[st_index(dp, dq, dr)] = alpha(i + dp, j + dq, k + dr);
-      interface_normal<D>(st, m);
+      interface_normal<D, S>(st, m);
+      if (D == 2 && S >= 2 && height_normal(alpha, i, j, k, m)) {
+        const Real n1 = l1(m);
+        for (int d = 0; d < 3; ++d) m[d] /= n1;
+      }
       pa(i, j, k) = cell_alpha<D>(m, c);
     } else {
       pa(i, j, k) = c;
@@ -41,9 +45,13 @@ void reconstruct(const Range3& r, const ScalarField& alpha, const Plic& plic) {
 
 }  // namespace
 
-void reconstruct_plic(const Grid& g, const Range3& r, const ScalarField& alpha, const Plic& plic) {
-  if (g.dim == 3) reconstruct<3>(r, alpha, plic);
-  else reconstruct<2>(r, alpha, plic);
+void reconstruct_plic(const Grid& g, const Range3& r, const ScalarField& alpha, const Plic& plic,
+                      Normals2D normals) {
+  if (g.dim == 3) reconstruct<3, 0>(r, alpha, plic);
+  else if (normals == Normals2D::myc) reconstruct<2, 1>(r, alpha, plic);
+  else if (normals == Normals2D::height) reconstruct<2, 2>(r, alpha, plic);
+  else if (normals == Normals2D::height_myc) reconstruct<2, 3>(r, alpha, plic);
+  else reconstruct<2, 0>(r, alpha, plic);
 }
 
 }  // namespace drum::vof

@@ -13,6 +13,11 @@ namespace drum::vof {
 
 constexpr Real kPureEps = Real(1e-12);
 
+// 2D normal estimate (3D always uses mixed Youngs-centred): ELVIRA with the
+// LVIRA polish, mixed Youngs-centred (Basilisk's mycs), or height functions
+// on 7x3 / 3x7 columns where the height is consistent, ELVIRA elsewhere.
+enum class Normals2D { elvira, myc, height, height_myc };
+
 struct Plic {
   ScalarField m[3];  // normal components (m[2] unused in 2D)
   ScalarField a;     // plane constant
@@ -20,6 +25,7 @@ struct Plic {
 
 Plic make_plic(const Grid& g);
 
-void reconstruct_plic(const Grid& g, const Range3& r, const ScalarField& alpha, const Plic& plic);
+void reconstruct_plic(const Grid& g, const Range3& r, const ScalarField& alpha, const Plic& plic,
+                      Normals2D normals = Normals2D::elvira);
 
 }  // namespace drum::vof

@@ -6,8 +6,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/converge/converge.hpp"
+#include "core/vof/advect_vof.hpp"
 #include "core/vof/vof_case.hpp"
 
 namespace drum {
@@ -32,22 +34,32 @@ void check_case(const vof::VofBoxCase& spec, int n, double bar) {
 }
 }  // namespace
 
-// The rotate bar is not met yet (docs/vof.md: 2.00e-3 / 5.01e-4 against
-// 1.98e-3 / 4.36e-4): the bar stays asserted in validation; the default set
-// asserts what holds: within 20 % of Basilisk and second order, mass and bounds.
-TEST_CASE("basilisk-rotate is second order and near Basilisk's L1 at N = 32, 64", "[vof][verification]") {
+// Height normals (docs/vof.md) meet the rotate bar at N = 32 (1.94e-3) but
+// not at 64 (4.58e-4 against 4.36e-4): the default set asserts the N = 32 bar,
+// N = 64 within 6 % of Basilisk and second order, mass and bounds; the full
+// bar stays in validation.
+TEST_CASE("basilisk-rotate meets Basilisk's L1 at N = 32, within 6 % at 64, second order", "[vof][verification]") {
   const vof::VofCaseResult r32 = vof::run_vof_box_case(basilisk_rotate_spec(), 32, MPI_COMM_WORLD);
   const vof::VofCaseResult r64 = vof::run_vof_box_case(basilisk_rotate_spec(), 64, MPI_COMM_WORLD);
   const double order = std::log2(r32.row.error_l1 / r64.row.error_l1);
   INFO("L1 " << r32.row.error_l1 << ", " << r64.row.error_l1 << ", order " << order);
-  CHECK(r32.row.error_l1 <= 1.2 * 1.98e-3);
-  CHECK(r64.row.error_l1 <= 1.2 * 4.36e-4);
+  CHECK(r32.row.error_l1 <= 1.98e-3);
+  CHECK(r64.row.error_l1 <= 1.06 * 4.36e-4);
   CHECK(order >= 1.9);
   for (const auto* r : {&r32, &r64}) {
     CHECK(r->mass_drift < 1e-12);
     CHECK(r->alpha_min >= -1e-12);
     CHECK(r->alpha_max <= 1 + 1e-12);
   }
+}
+TEST_CASE("height normals refuse a grid with fewer than 4 ghost layers", "[vof][unit]") {
+  const Grid global = make_global_grid(2, {{16, 16, 1}}, 1.0 / 16, {{0, 0, 0}}, 2);
+  Decomposition dec(MPI_COMM_SELF, global);
+  vof::VofOptions opt;
+  opt.normals = vof::Normals2D::height;
+  CHECK_THROWS_AS(vof::VofAdvector(dec, opt), std::invalid_argument);
+  opt.normals = vof::Normals2D::elvira;
+  CHECK_NOTHROW(vof::VofAdvector(dec, opt));
 }
 TEST_CASE("basilisk-rotate beats Basilisk's L1 at N = 32, 64", "[vof][validation]") {
   check_case(basilisk_rotate_spec(), 32, 1.98e-3);
