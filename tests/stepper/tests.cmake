@@ -1,5 +1,8 @@
-# 1 rank only for now: the 2-rank run of the rest case does not finish (see docs/stepper.md).
 drum_catch_test(verification_stepper "[stepper][verification]" verification 1)
+drum_catch_test(mpi_stepper_np2 "[stepper][verification]" mpi 2)
+# 20 santos steps on 2 and 4 blocks against the same steps on MPI_COMM_SELF.
+drum_catch_test(mpi_stepper_ranks_np2 "[stepper][mpi]" mpi 2)
+drum_catch_test(mpi_stepper_ranks_np4 "[stepper][mpi]" mpi 4)
 # Known gap, kept out of the default set and expected to FAIL until the
 # rotating wall's flux enters the cut-cell divergence (docs/stepper.md):
 # solid-body rotation in the cut-cell drum is not yet kept to round-off.
