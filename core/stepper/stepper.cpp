@@ -146,11 +146,14 @@ pressure::SolveStats Stepper::initialise_pressure() {
 }
 
 StepStats Stepper::step() {
-  if (!initialised_) initialise_pressure();
   const Grid& g = s_.local();
   State& st = s_.state;
+  // A restarted state (step > 0) carries its own pressure.
+  if (!initialised_ && st.step == 0) initialise_pressure();
+  initialised_ = true;
   StepStats out;
   out.dt = time_step();
+  vof_.set_sequence(st.step);
   out.vof_substeps = vof_.advect(st.alpha, st.c, st.u, out.dt).substeps;
   update_properties();
   momentum::momentum_rhs(g, st.u, st.p, rho_f_, couplings(), -opt_.gravity, out.dt, rhs_);

@@ -58,6 +58,10 @@ class VofAdvector {
   const CutMetric& cut_metric() const { return met_; }
   long merged_cells() const { return merged_; }  // global count of slave cells
   long steps() const { return steps_; }
+  // The sweep order of the next sub-step follows the parity of this counter;
+  // a stepper sets it from its step number so that a restarted run sweeps in
+  // the same order as an uninterrupted one.
+  void set_sequence(long n) { steps_ = n; }
 
  private:
   const Decomposition& dec_;
