@@ -15,6 +15,7 @@ StepperOptions stepper_options(const Scene& scene) {
   o.dt_max = scene.time.dt_max;
   o.poisson_tol = scene.solver.poisson_tol;
   o.viscous_tol = scene.solver.viscous_tol;
+  o.start_rotating = scene.init.motion == "solid-body";
   return o;
 }
 
@@ -36,17 +37,12 @@ rheology::MixtureParams mixture_params(const Scene& scene) {
 Stepper::Stepper(DrumSetup& s, const Scene& scene)
     : Stepper(s, stepper_options(scene), mixture_params(scene), scene.drum.omega) {}
 
-namespace {
-const Grid& checked_2d(const DrumSetup& s) {
-  if (s.local().dim != 2) throw std::invalid_argument("Stepper: only 2D scenes are implemented (grid.dim = 2)");
-  return s.local();
-}
-}  // namespace
-
+// The viscous solve is for w, which vanishes on every no-slip wall: its
+// domain is the drum at rest.
 Stepper::Stepper(DrumSetup& s, const StepperOptions& opt, const rheology::MixtureParams& mix, Real omega)
     : s_(s), opt_(opt), mix_(mix), omega_(omega), vof_(*s.dec, s.geom.kappa, s.geom.aperture),
-      visc_(*s.dec, viscous::drum_domain(s.shape.radius, omega, s.shape.cx, s.shape.cy)) {
-  const Grid& g = checked_2d(s);
+      visc_(*s.dec, viscous::drum_domain(s.shape.radius, 0, s.shape.cx, s.shape.cy)) {
+  const Grid& g = s.local();
   pressure::MgOptions mg;
   mg.tol = opt.poisson_tol;
   mg.max_iterations = opt.poisson_max_iterations;
@@ -58,14 +54,41 @@ Stepper::Stepper(DrumSetup& s, const StepperOptions& opt, const rheology::Mixtur
   q_ = make_cell_field(g, "stepper::q");
   div_ = make_cell_field(g, "stepper::div");
   air_w_ = make_cell_field(g, "stepper::air_w");
+  phi_ = make_cell_field(g, "stepper::phi");
   rho_f_ = FaceField(g, "stepper::rho_f");
   beta_f_ = FaceField(g, "stepper::beta_f");
   rhs_ = FaceField(g, "stepper::rhs");
+  urig_ = FaceField(g, "stepper::U");
+  w_ = FaceField(g, "stepper::w");
+  momentum::rigid_rotation(g, s.geom.metric, omega, urig_);
+  momentum::body_potential(g, s.geom.metric, omega, opt.gravity, phi_);
+}
+
+void Stepper::split_velocity() {
+  const Grid& g = s_.local();
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField u = s_.state.u[f], U = urig_[f], w = w_[f];
+    par_for("stepper::split_velocity", g.all_faces(f), KOKKOS_LAMBDA(int i, int j, int k) {
+      w(i, j, k) = u(i, j, k) - U(i, j, k);
+    });
+  }
+}
+
+momentum::PredictorInputs Stepper::predictor_inputs() const {
+  momentum::PredictorInputs in;
+  in.u = s_.state.u;
+  in.w = w_;
+  in.rho_f = rho_f_;
+  in.p = s_.state.p;
+  in.phi = phi_;
+  in.cpl = couplings();
+  in.omega = omega_;
+  return in;
 }
 
 momentum::Couplings Stepper::couplings() const {
   momentum::Couplings c;
-  for (int f = 0; f < 2; ++f) c.c[f] = poisson_->level(0).A.c[f];
+  for (int f = 0; f < s_.local().dim; ++f) c.c[f] = poisson_->level(0).A.c[f];
   return c;
 }
 
@@ -78,7 +101,7 @@ void Stepper::update_properties() {
   if (st.bidisperse()) vof_.fill_ghosts(st.c);
   rheology::compute_density(g, mix_, st.alpha, st.c, rho_);
   momentum::face_density(g, rho_, rho_f_, beta_f_);
-  rheology::strain_rate(g, st.u, gd_);
+  rheology::strain_rate(g, w_, gd_);
   rheology::compute_viscosity(g, mix_, st.alpha, st.c, gd_, st.p, eta_);
   poisson_->set_beta(beta_f_.comp);
   visc_.update(rho_f_, eta_);
@@ -127,12 +150,15 @@ void Stepper::set_gauge() {
 pressure::SolveStats Stepper::initialise_pressure() {
   const Grid& g = s_.local();
   State& st = s_.state;
+  if (opt_.start_rotating)
+    for (int f = 0; f < g.dim; ++f) Kokkos::deep_copy(st.u[f], urig_[f]);
   s_.dec->exchange(st.u);
   s_.dec->exchange(st.p);
+  split_velocity();
   update_properties();
   // rhs_ holds the acceleration a; projecting a with "dt" = 1 gives the q
   // with beta grad q = the gradient part of a.
-  momentum::explicit_acceleration(g, st.u, st.p, rho_f_, couplings(), -opt_.gravity, rhs_);
+  momentum::explicit_acceleration(g, predictor_inputs(), rhs_);
   s_.dec->exchange(rhs_);
   momentum::divergence_rhs(g, rhs_, s_.geom.kappa, s_.geom.aperture, 1, div_);
   Kokkos::deep_copy(q_, Real(0));
@@ -155,9 +181,16 @@ StepStats Stepper::step() {
   out.dt = time_step();
   vof_.set_sequence(st.step);
   out.vof_substeps = vof_.advect(st.alpha, st.c, st.u, out.dt).substeps;
+  split_velocity();
   update_properties();
-  momentum::momentum_rhs(g, st.u, st.p, rho_f_, couplings(), -opt_.gravity, out.dt, rhs_);
-  const viscous::SolveStats vs = visc_.solve(st.u, rhs_, out.dt, opt_.viscous_tol, opt_.viscous_max_cycles);
+  momentum::momentum_rhs(g, predictor_inputs(), out.dt, rhs_);
+  const viscous::SolveStats vs = visc_.solve(w_, rhs_, out.dt, opt_.viscous_tol, opt_.viscous_max_cycles);
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField u = st.u[f], U = urig_[f], w = w_[f];
+    par_for("stepper::join_velocity", g.all_faces(f), KOKKOS_LAMBDA(int i, int j, int k) {
+      u(i, j, k) = U(i, j, k) + w(i, j, k);
+    });
+  }
   out.viscous_iterations = vs.iterations;
   out.viscous_residual = vs.final_residual;
   const pressure::SolveStats ps = project(out.dt);

@@ -1,18 +1,22 @@
-// The 2D fractional-step time step of the drum (DESIGN.md §2, first cut):
+// The fractional-step time step of the drum (DESIGN.md §2), 2D and 3D, for
+// the deviation w = u - U from the rigid rotation U = Omega x r
+// (kernels/momentum/momentum_point.hpp has the equation):
 //
 //   1. dt = min(Co h / max|u|, Co h / (|Omega| R), dt_max)
-//   2. VoF advection of alpha (and c) with the divergence-free u^n
-//   3. rho, eta from the new alpha; eta from |gd|(u^n) and p^n (lagged)
-//   4. predictor (rho_f/dt) u* - div(2 eta D u*) = rho_f (u^n/dt - u^n.grad u^n)
-//      + rho_f g - grad p^n   (implicit viscous solve, incremental pressure)
+//   2. VoF advection of alpha (and c) with the divergence-free u^n = U + w^n
+//   3. rho, eta from the new alpha; eta from |gd|(w^n) and p^n (lagged)
+//   4. predictor (rho_f/dt) w* - div(2 eta D w*) = rho_f (w^n/dt - u^n.grad w^n
+//      - Omega x w^n) + rho_f grad Phi - grad p^n, w* = 0 on every no-slip wall
+//      (implicit viscous solve, incremental pressure)
 //   5. L q = div u*/dt, u = u* - dt beta_f grad q, p = p^n + q, gauge: the
 //      volume-weighted mean of p over pure-air cells is 0 (all open cells
 //      when there is no air)
-// Gravity and pressure share the face density and the gradient on the coupled
-// faces, and p^0 is the projection of the initial acceleration, so a bed at
-// rest with a flat interface stays at rest to round-off. docs/stepper.md
-// lists what this first cut leaves out (momentum advection consistent with
-// the VoF mass fluxes, 3D).
+// U is discretely divergence free in the cut cells and D(U) = 0 is dropped,
+// so a rigid rotation of one fluid (p = rho Phi) is kept to round-off; the
+// body force and the pressure share the face density and the gradient on
+// the coupled faces, and p^0 is the projection of the initial acceleration,
+// so a bed at rest with a flat interface stays at rest to round-off.
+// docs/stepper.md lists what is still left out.
 #pragma once
 
 #include <memory>
@@ -42,6 +46,7 @@ struct StepperOptions {
   Real gravity = 9.81;
   Real poisson_tol = 1e-8, viscous_tol = 1e-8;
   int poisson_max_iterations = 200, viscous_max_cycles = 100;
+  bool start_rotating = false;  // step 0 replaces u by the rigid rotation U (init.motion = solid-body)
 };
 StepperOptions stepper_options(const Scene& scene);
 rheology::MixtureParams mixture_params(const Scene& scene);
@@ -60,6 +65,7 @@ class Stepper {
   const vof::VofAdvector& vof() const { return vof_; }
   const ScalarField& density() const { return rho_; }
   const ScalarField& viscosity() const { return eta_; }
+  const FaceField& rigid_rotation() const { return urig_; }
 
  private:
   DrumSetup& s_;
@@ -70,11 +76,13 @@ class Stepper {
   vof::VofAdvector vof_;
   viscous::ViscousSolver visc_;
   std::unique_ptr<pressure::PoissonSolver> poisson_;
-  ScalarField rho_, eta_, gd_, q_, div_, air_w_;
-  FaceField rho_f_, beta_f_, rhs_;
+  ScalarField rho_, eta_, gd_, q_, div_, air_w_, phi_;
+  FaceField rho_f_, beta_f_, rhs_, urig_, w_;
 
   void update_properties();
+  void split_velocity();  // w = u - U, ghosts included
   momentum::Couplings couplings() const;
+  momentum::PredictorInputs predictor_inputs() const;
   pressure::SolveStats project(Real dt);
   void set_gauge();
 };

@@ -1,41 +1,51 @@
-// Right-hand side of the implicit viscous solve (core/viscous):
-//   (rho_f/dt) u* - div(2 eta D u*) = rho_f (u^n/dt - u^n.grad u^n) + rho_f g - grad p^n.
-// The lagged pressure gradient makes the predictor incremental: at rest in
-// hydrostatic balance the right-hand side is rho_f u^n / dt exactly.
+// Right-hand side of the implicit viscous solve for w* (core/viscous):
+//   (rho_f/dt) w* - div(2 eta D w*) = rho_f (w^n/dt - u^n.grad w^n - Omega x w^n)
+//                                     + rho_f grad Phi - grad p^n.
+// The lagged pressure gradient makes the predictor incremental: in balance
+// (p = rho Phi up to the Poisson residual) the right-hand side is the
+// inertial part alone.
 #include "core/par_for.hpp"
 #include "kernels/momentum/momentum_ops.hpp"
 #include "kernels/momentum/momentum_point.hpp"
 
 namespace drum::momentum {
 
-void momentum_rhs(const Grid& g, const FaceField& u, const ScalarField& p, const FaceField& rho_f,
-                  const Couplings& cpl, Real gravity_y, Real dt, const FaceField& rhs) {
-  const Real inv_h = 1 / g.h, inv_dt = 1 / dt;
-  const ScalarField ux = u[0], uy = u[1];
-  for (int f = 0; f < 2; ++f) {
-    const ScalarField b = rhs[f], rf = rho_f[f], c = cpl.c[f], uf = u[f];
-    const Real gf = f == 1 ? gravity_y : Real(0);
-    par_for("momentum::rhs", g.faces(f), KOKKOS_LAMBDA(int i, int j, int k) {
-      const Real adv = f == 0 ? advection_x(ux, uy, i, j, k, inv_h) : advection_y(ux, uy, i, j, k, inv_h);
-      const Real plo = f == 0 ? p(i - 1, j, k) : p(i, j - 1, k);
-      b(i, j, k) = rf(i, j, k) * (uf(i, j, k) * inv_dt - adv) +
-                   face_force(c(i, j, k), rf(i, j, k), gf, plo, p(i, j, k), inv_h);
+namespace {
+
+// Shared by the two launches: the explicit terms on face family f.
+template <class Op>
+void for_each_face(const Grid& g, const PredictorInputs& in, int f, const char* label, Op op) {
+  const Real inv_h = 1 / g.h, omega = in.omega;
+  const int dim = g.dim;
+  const ScalarField u[3] = {in.u[0], in.u[1], dim == 3 ? in.u[2] : ScalarField()};
+  const ScalarField w[3] = {in.w[0], in.w[1], dim == 3 ? in.w[2] : ScalarField()};
+  const ScalarField wf = in.w[f], rf = in.rho_f[f], c = in.cpl.c[f], p = in.p, phi = in.phi;
+  par_for(label, g.faces(f), KOKKOS_LAMBDA(int i, int j, int k) {
+    const int il = f == 0 ? i - 1 : i, jl = f == 1 ? j - 1 : j, kl = f == 2 ? k - 1 : k;
+    const Real inertia = advection(u, wf, dim, f, i, j, k, inv_h) + coriolis(w, omega, f, i, j, k);
+    const Real force = face_force(c(i, j, k), rf(i, j, k), phi(il, jl, kl), phi(i, j, k), p(il, jl, kl), p(i, j, k), inv_h);
+    op(i, j, k, wf(i, j, k), rf(i, j, k), c(i, j, k), inertia, force);
+  });
+}
+
+}  // namespace
+
+void momentum_rhs(const Grid& g, const PredictorInputs& in, Real dt, const FaceField& rhs) {
+  const Real inv_dt = 1 / dt;
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField b = rhs[f];
+    for_each_face(g, in, f, "momentum::rhs", KOKKOS_LAMBDA(int i, int j, int k, Real wf, Real rf, Real, Real inertia, Real force) {
+      b(i, j, k) = rf * (wf * inv_dt - inertia) + force;
     });
   }
 }
 
-void explicit_acceleration(const Grid& g, const FaceField& u, const ScalarField& p, const FaceField& rho_f,
-                           const Couplings& cpl, Real gravity_y, const FaceField& acc) {
-  const Real inv_h = 1 / g.h;
-  const ScalarField ux = u[0], uy = u[1];
-  for (int f = 0; f < 2; ++f) {
-    const ScalarField a = acc[f], rf = rho_f[f], c = cpl.c[f];
-    const Real gf = f == 1 ? gravity_y : Real(0);
-    par_for("momentum::explicit_acceleration", g.faces(f), KOKKOS_LAMBDA(int i, int j, int k) {
-      const Real adv = f == 0 ? advection_x(ux, uy, i, j, k, inv_h) : advection_y(ux, uy, i, j, k, inv_h);
-      const Real plo = f == 0 ? p(i - 1, j, k) : p(i, j - 1, k);
-      const Real force = face_force(c(i, j, k), rf(i, j, k), gf, plo, p(i, j, k), inv_h);
-      a(i, j, k) = c(i, j, k) > 0 ? force / rf(i, j, k) - adv : Real(0);
+void explicit_acceleration(const Grid& g, const PredictorInputs& in, const FaceField& acc) {
+  for (int f = 0; f < g.dim; ++f) {
+    const ScalarField a = acc[f];
+    for_each_face(g, in, f, "momentum::explicit_acceleration",
+                  KOKKOS_LAMBDA(int i, int j, int k, Real, Real rf, Real c, Real inertia, Real force) {
+      a(i, j, k) = c > 0 ? force / rf - inertia : Real(0);
     });
   }
 }

@@ -86,26 +86,25 @@ TEST_CASE("stepper: half-filled drum at rest stays at rest", "[stepper][verifica
   CHECK(pmax < 1.05 * head);
 }
 
-// Known gap (docs/stepper.md): Omega x r is not discretely divergence free in
-// the cut cells, so the projection moves it (6.4e-3 m/s at N = 32); reported, not yet asserted.
-TEST_CASE("stepper: one fluid in solid-body rotation stays rigid", "[.stepper-gap][validation]") {
-  const Scene scene = santos_2d(32, 1.45, 0.5);
+// One fluid (alpha a passive tracer) started in rigid rotation: U, the
+// stepper's open-face mean of Omega x r, is discretely divergence free and
+// p = rho Phi balances it, so the deviation stays at the solvers' residual.
+TEST_CASE("stepper: one fluid in solid-body rotation stays rigid", "[stepper][verification]") {
+  const Scene scene = santos_2d(32, 1.45, 0.5, "1e-12");
   DrumSetup s = make_drum_setup(scene, MPI_COMM_WORLD);
   rheology::MixtureParams mix = mixture_params(scene);
   mix.g1.rho_p = mix.g2.rho_p = mix.rho_air / mix.phi;  // one density: alpha is a passive tracer
-  const viscous::ViscousDomain dom = viscous::drum_domain(s.shape.radius, 1.45, s.shape.cx, s.shape.cy);
-  FaceField rigid(s.local(), "rigid");
-  viscous::rigid_motion(s.local(), dom, rigid);
-  for (int f = 0; f < 2; ++f) Kokkos::deep_copy(s.state.u[f], rigid[f]);
-  Stepper st(s, stepper_options(scene), mix, 1.45);
-  const Real d0 = max_deviation(s, rigid);
+  StepperOptions opt = stepper_options(scene);
+  opt.start_rotating = true;
+  Stepper st(s, opt, mix, 1.45);
+  const FaceField rigid = st.rigid_rotation();
   Real dmax = 0;
   for (int n = 0; n < 50; ++n) {
     const StepStats ss = st.step();
     CHECK(ss.nonfinite == 0);
     dmax = std::max(dmax, max_deviation(s, rigid));
   }
-  INFO("initial deviation " << d0 << " max deviation over 50 steps " << dmax);
+  INFO("max deviation from the rigid rotation over 50 steps " << dmax << " m/s (Omega R = " << 1.45 * s.shape.radius << ")");
   CHECK(dmax < 1e-10);
 }
 

@@ -3,7 +3,3 @@ drum_catch_test(mpi_stepper_np2 "[stepper][verification]" mpi 2)
 # 20 santos steps on 2 and 4 blocks against the same steps on MPI_COMM_SELF.
 drum_catch_test(mpi_stepper_ranks_np2 "[stepper][mpi]" mpi 2)
 drum_catch_test(mpi_stepper_ranks_np4 "[stepper][mpi]" mpi 4)
-# Known gap, kept out of the default set and expected to FAIL until the
-# rotating wall's flux enters the cut-cell divergence (docs/stepper.md):
-# solid-body rotation in the cut-cell drum is not yet kept to round-off.
-drum_catch_test(validation_stepper_solid_body "[.stepper-gap]" validation 1)

@@ -1,0 +1,49 @@
+// Hidden exploration harness ([.stepper-explore]): prints per step where the
+// largest face speeds are (bed or air faces) for the santos section, to find
+// spurious velocities. Not an assertion; run by hand:
+//   build/tests/drum_tests "[.stepper-explore]"
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/scene/scene.hpp"
+#include "core/stepper/stepper.hpp"
+
+using namespace drum;
+
+TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
+  const char* n_env = std::getenv("EXPLORE_N");
+  const char* s_env = std::getenv("EXPLORE_STEPS");
+  const std::string n = n_env ? n_env : "64";
+  const int steps = s_env ? std::atoi(s_env) : 100;
+  const std::vector<SceneOverride> o = {{"grid.dim", "2"}, {"grid.cells", n}, {"drum.omega", "1.45"},
+                                        {"drum.fill", "0.314"}, {"time.end", "10"}};
+  const Scene scene = load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR));
+  DrumSetup s = make_drum_setup(scene, MPI_COMM_SELF);
+  Stepper st(s, scene);
+  const Grid& g = s.local();
+  for (int it = 0; it < steps; ++it) {
+    const StepStats ss = st.step();
+    auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), st.density());
+    Real mb = 0, ma = 0;
+    int loc[3] = {0, 0, 0};
+    for (int f = 0; f < 2; ++f) {
+      auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.u[f]);
+      auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.geom.aperture[f]);
+      const Range3 r = g.faces(f);
+      for (int j = r.lo[1]; j < r.hi[1]; ++j)
+        for (int i = r.lo[0]; i < r.hi[0]; ++i) {
+          if (a(i, j, 0) <= 0) continue;
+          const Real rf = 0.5 * (rho(i, j, 0) + (f == 0 ? rho(i - 1, j, 0) : rho(i, j - 1, 0)));
+          const Real v = std::fabs(u(i, j, 0));
+          if (rf > 100) { if (v > mb) mb = v; }
+          else if (v > ma) { ma = v; loc[0] = f; loc[1] = i; loc[2] = j; }
+        }
+    }
+    std::printf("step %3d t %.4f dt %.2e bed %.3e air %.3e at f%d (%d,%d) visc %d (%.1e) pois %d sub %d\n", it,
+                s.state.t, ss.dt, mb, ma, loc[0], loc[1], loc[2], ss.viscous_iterations, ss.viscous_residual,
+                ss.poisson_iterations, ss.vof_substeps);
+  }
+}
