@@ -1,8 +1,14 @@
-// The subcommands other than run: scenes (a listing), and the entry points
-// of sweep and converge, whose work lands in later issues. Their options are
-// fully validated by the parser before they are called.
+// The subcommands other than run and sweep (core/app/sweep_command.cpp):
+// scenes (a listing) and converge. Their options are fully validated by the
+// parser before they are called.
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#ifdef __linux__
+#include <sys/prctl.h>
+#include <unistd.h>
+#endif
 
 #include "core/app/run_app.hpp"
 #include "core/converge/converge.hpp"
@@ -17,6 +23,18 @@ int rank_of(MPI_Comm comm) {
   return rank;
 }
 
+// A case run by `sweep --jobs N` (DRUM_SWEEP_PARENT = the sweep's pid):
+// ask for SIGTERM when the sweep dies, so a killed sweep leaves no orphan
+// run writing into a folder that its resumed sweep clears and reruns.
+void watch_sweep_parent() {
+#ifdef __linux__
+  const char* parent = std::getenv("DRUM_SWEEP_PARENT");
+  if (!parent) return;
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (std::to_string(long(::getppid())) != parent) std::raise(SIGTERM);  // died before the prctl
+#endif
+}
+
 }  // namespace
 
 int scenes_command(const RunOptions& o, MPI_Comm comm) {
@@ -28,12 +46,6 @@ int scenes_command(const RunOptions& o, MPI_Comm comm) {
     std::printf("%-16s %dD  omega %-6g rad/s  fill %-6g  %s\n", s.name.c_str(), s.grid.dim, s.drum.omega,
                 s.drum.fill, s.description.c_str());
   return 0;
-}
-
-int sweep_command(const RunOptions& o, MPI_Comm comm) {
-  (void)o;
-  if (rank_of(comm) == 0) std::fprintf(stderr, "drum_kokkos: sweep is not available yet\n");
-  return 2;
 }
 
 int converge_command(const RunOptions& o, MPI_Comm comm) {
@@ -50,7 +62,7 @@ int converge_command(const RunOptions& o, MPI_Comm comm) {
 
 int run_app(const RunOptions& o, MPI_Comm comm) {
   switch (o.command) {
-    case Command::run: return run_command(o, comm);
+    case Command::run: watch_sweep_parent(); return run_command(o, comm);
     case Command::sweep: return sweep_command(o, comm);
     case Command::converge: return converge_command(o, comm);
     case Command::scenes: return scenes_command(o, comm);

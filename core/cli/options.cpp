@@ -55,7 +55,12 @@ void add_subcommands(CLI::App& app, RawArgs& r) {
       ->type_name("LIST")
       ->required();
   sweep->add_option("--fill", r.sweep_fill, "LIST of drum.fill")->type_name("LIST")->required();
-  sweep->add_option("--jobs", r.jobs, "cases run at the same time")->type_name("N");
+  sweep->add_option("--jobs", r.jobs, "cases run at the same time as processes (1 rank only)")->type_name("N");
+  sweep->add_option("--group-size", r.group_size, "ranks per case under mpirun (default: 2D 1, 3D all)")
+      ->type_name("G");
+  sweep->add_option("--case", r.sweep_case, "run only case K (0-based, omega-major) of the lists")->type_name("K");
+  sweep->add_flag("--merge", r.sweep_merge, "only build sweep.csv and regime_map.png from the case folders");
+  sweep->add_flag("--retry-failed", r.retry_failed, "rerun the cases recorded as failed");
   CLI::App* conv = app.add_subcommand("converge", "run a verification case at a ladder of resolutions");
   conv->add_option("case", r.conv_case, "the case (poisson-mms, spin-up, ...)")->type_name("CASE")->required();
   conv->add_option("--cells", r.conv_cells, "the ladder of resolutions")->type_name("N1,N2,...");

@@ -4,6 +4,7 @@
 //               [--dim 2|3] [--cells N] [--time T | --revs N] [--out DIR]
 //               [--set KEY=VALUE ...] [--quiet] [--restart DIR]
 //   drum_kokkos sweep --omega LIST --fill LIST [run options] [--jobs N] --out DIR
+//               [--group-size G] [--case K | --merge] [--retry-failed]
 //   drum_kokkos converge CASE [--cells N1,N2,...] --out DIR
 //   drum_kokkos scenes
 //
@@ -40,6 +41,10 @@ struct RunOptions {
   std::vector<int> converge_cells;         // empty: the case's default ladder
   std::vector<Real> sweep_omega, sweep_fill;
   int jobs = 1;
+  int group_size = 0;        // sweep: ranks per case under mpirun; 0 = default (2D 1, 3D all)
+  int sweep_case = -1;       // sweep --case K: run only case K (job arrays); -1 = all
+  bool sweep_merge = false;  // sweep --merge: only build sweep.csv and regime_map.png
+  bool retry_failed = false; // sweep --retry-failed: rerun cases recorded as failed
 };
 
 struct ParsedCommandLine {

@@ -54,6 +54,29 @@ RunOptions finish_run(const RawArgs& r, RunOptions o) {
   return o;
 }
 
+// --group-size, --case, --merge and --retry-failed (the rank count is
+// checked by the sweep itself: the parser does not know the communicator).
+void finish_sweep_modes(const RawArgs& r, RunOptions& o) {
+  if (!r.group_size.empty()) {
+    const long long g = parse_integer_text(r.group_size, "--group-size");
+    if (g < 1 || g > 65536) throw InputError("--group-size " + r.group_size + ": must be in [1, 65536]");
+    o.group_size = static_cast<int>(g);
+  }
+  const long long n_cases = static_cast<long long>(o.sweep_omega.size() * o.sweep_fill.size());
+  if (!r.sweep_case.empty()) {
+    const long long k = parse_integer_text(r.sweep_case, "--case");
+    if (k < 0 || k >= n_cases)
+      throw InputError("--case " + r.sweep_case + ": must be in [0, " + std::to_string(n_cases - 1) +
+                       "] (the cases of the LISTs, omega-major)");
+    o.sweep_case = static_cast<int>(k);
+  }
+  o.sweep_merge = r.sweep_merge;
+  o.retry_failed = r.retry_failed;
+  if (o.sweep_merge && o.sweep_case >= 0) throw InputError("--merge: give either --case K or --merge, not both");
+  if (o.jobs > 1 && (o.sweep_merge || o.sweep_case >= 0))
+    throw InputError("--jobs " + r.jobs + ": not used with --case or --merge");
+}
+
 RunOptions finish_sweep(const RawArgs& r, RunOptions o) {
   for (const char* scalar : {"--omega", "--fill"})
     if (given(r, scalar))
@@ -66,6 +89,7 @@ RunOptions finish_sweep(const RawArgs& r, RunOptions o) {
     if (j < 1 || j > kMaxJobs) throw InputError("--jobs " + r.jobs + ": must be in [1, 4096]");
     o.jobs = static_cast<int>(j);
   }
+  finish_sweep_modes(r, o);
   // Every case must be a valid scene before the first one runs.
   for (Real w : o.sweep_omega) {
     for (Real f : o.sweep_fill) {

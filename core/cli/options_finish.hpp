@@ -18,6 +18,8 @@ struct RawArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   std::string sweep_omega, sweep_fill, jobs;
+  std::string group_size, sweep_case;
+  bool sweep_merge = false, retry_failed = false;
   std::string conv_case, conv_cells, conv_out;
   bool conv_quiet = false;
   std::vector<std::string> given_top;  // top-level options that were given, by name
