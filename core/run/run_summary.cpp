@@ -39,6 +39,17 @@ io::Json make_run_summary(const Scene& scene, const DrumSetup& s, const RunTally
   j.set("mass_drift", drift);
   j.set("alpha_min", now.alpha_min);
   j.set("alpha_max", now.alpha_max);
+  const RunStats& st = tally.stats;
+  j.set("poisson", st.poisson.json());
+  j.set("viscous", st.viscous.json());
+  io::Json dt = io::Json::object();
+  dt.set("min", st.dt_min).set("mean", st.dt_mean()).set("max", st.dt_max);
+  j.set("dt", dt);
+  io::Json vof = io::Json::object();
+  vof.set("substeps_mean", st.steps > 0 ? double(st.vof_substeps_sum) / double(st.steps) : 0.0);
+  vof.set("substeps_max", st.vof_substeps_max);
+  j.set("vof", vof);
+  if (!tally.steps_csv.empty()) j.set("steps_csv", tally.steps_csv);
   return j;
 }
 

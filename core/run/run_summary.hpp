@@ -6,6 +6,7 @@
 
 #include "core/io/json_writer.hpp"
 #include "core/run/drum_setup.hpp"
+#include "core/run/run_stats.hpp"
 
 namespace drum {
 
@@ -13,8 +14,13 @@ struct RunTally {
   long steps = 0;
   double sim_time = 0;
   double wall_time = 0;
-  std::string regime;   // slumping | rolling | cascading | cataracting | centrifuging | initial
-  std::string status;   // one line on how the run ended
+  std::string regime;   // slumping | rolling | cascading | cataracting | centrifuging | initial | unknown
+  std::string status;   // one line on how the run ended (completed | running | interrupted ... | failed: ...)
+  // Per-step aggregates (run_stats.hpp): poisson/viscous {iterations_mean,
+  // iterations_max, residual_max}, dt {min, mean, max}, vof_substeps; the
+  // per-step values are in the CSV named by steps_csv (relative to the folder).
+  RunStats stats;
+  std::string steps_csv;
 };
 
 // The common head of every summary: scene, parameters, grid, ranks, backend,
