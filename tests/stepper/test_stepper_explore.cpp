@@ -18,9 +18,15 @@ TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
   const char* s_env = std::getenv("EXPLORE_STEPS");
   const std::string n = n_env ? n_env : "64";
   const int steps = s_env ? std::atoi(s_env) : 100;
-  const std::vector<SceneOverride> o = {{"grid.dim", "2"}, {"grid.cells", n}, {"drum.omega", "1.45"},
+  const char* d_env = std::getenv("EXPLORE_DIM");
+  const std::vector<SceneOverride> o = {{"grid.dim", d_env ? d_env : "2"}, {"grid.cells", n}, {"drum.omega", "1.45"},
                                         {"drum.fill", "0.314"}, {"time.end", "10"}};
-  const Scene scene = load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR));
+  std::vector<SceneOverride> oo = o;
+  if (const char* e = std::getenv("EXPLORE_SET")) {
+    const std::string kv = e;
+    oo.push_back(parse_set_argument(kv));
+  }
+  const Scene scene = load_scene("santos", oo, scene_search_dirs(DRUM_SCENE_DIR));
   DrumSetup s = make_drum_setup(scene, MPI_COMM_SELF);
   Stepper st(s, scene);
   const Grid& g = s.local();
@@ -33,14 +39,30 @@ TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
       auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.u[f]);
       auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.geom.aperture[f]);
       const Range3 r = g.faces(f);
+      const int kk = r.lo[2];
       for (int j = r.lo[1]; j < r.hi[1]; ++j)
         for (int i = r.lo[0]; i < r.hi[0]; ++i) {
-          if (a(i, j, 0) <= 0) continue;
-          const Real rf = 0.5 * (rho(i, j, 0) + (f == 0 ? rho(i - 1, j, 0) : rho(i, j - 1, 0)));
-          const Real v = std::fabs(u(i, j, 0));
+          if (a(i, j, kk) <= 0) continue;
+          const Real rf = 0.5 * (rho(i, j, kk) + (f == 0 ? rho(i - 1, j, kk) : rho(i, j - 1, kk)));
+          const Real v = std::fabs(u(i, j, kk));
           if (rf > 100) { if (v > mb) mb = v; }
           else if (v > ma) { ma = v; loc[0] = f; loc[1] = i; loc[2] = j; }
         }
+    }
+    if (std::getenv("EXPLORE_DUMP") && ma > 0.5) {
+      auto al = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.alpha);
+      auto ka = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.geom.kappa);
+      auto ux = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.u[0]);
+      auto uy = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.u[1]);
+      auto pp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.p);
+      for (int j = loc[2] + 3; j >= loc[2] - 3; --j) {
+        for (int i = loc[1] - 3; i <= loc[1] + 3; ++i) std::printf(" %5.3f/%4.2f", al(i, j, 0), ka(i, j, 0));
+        std::printf("   |");
+        for (int i = loc[1] - 3; i <= loc[1] + 3; ++i) std::printf(" %+6.3f,%+6.3f", ux(i, j, 0), uy(i, j, 0));
+        std::printf("   |");
+        for (int i = loc[1] - 3; i <= loc[1] + 3; ++i) std::printf(" %7.1f", pp(i, j, 0));
+        std::printf("\n");
+      }
     }
     std::printf("step %3d t %.4f dt %.2e bed %.3e air %.3e at f%d (%d,%d) visc %d (%.1e) pois %d sub %d\n", it,
                 s.state.t, ss.dt, mb, ma, loc[0], loc[1], loc[2], ss.viscous_iterations, ss.viscous_residual,
