@@ -11,6 +11,7 @@ namespace drum {
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+constexpr int kMaxPasses = 30;  // the window converges in a few passes; a cap for odd shapes
 
 template <class V>
 void allreduce_view(const V& v, MPI_Datatype type, MPI_Op op, MPI_Comm comm) {
@@ -58,6 +59,8 @@ DrumDiagnostics::DrumDiagnostics(const DrumSetup& setup, const Scene& scene)
   col_.n_base = View1<int>("diagnostics::n_base", ncol);
   col_.air_lo = View1<int>("diagnostics::air_lo", ncol);
   col_.air_hi = View1<int>("diagnostics::air_hi", ncol);
+  col_.j_top = View1<int>("diagnostics::j_top", ncol);
+  col_.impurity = View1<Real>("diagnostics::impurity", ncol);
 }
 
 void DrumDiagnostics::scan(const State& s) const {
@@ -72,6 +75,9 @@ void DrumDiagnostics::scan(const State& s) const {
   allreduce_view(col_.n_base, MPI_INT, MPI_SUM, comm);
   allreduce_view(col_.air_lo, MPI_INT, MPI_MIN, comm);
   allreduce_view(col_.air_hi, MPI_INT, MPI_MAX, comm);
+  allreduce_view(col_.j_top, MPI_INT, MPI_MAX, comm);
+  diag::column_impurity(setup_->local(), s.alpha, setup_->geom.kappa, col_);
+  allreduce_view(col_.impurity, MPI_DOUBLE, MPI_SUM, comm);
 }
 
 // Iterated middle-half fit on global layer gk (units of h about the axis
@@ -86,16 +92,27 @@ SurfaceLine DrumDiagnostics::fit_surface(int gk) const {
   if (!fit_line(diag::surface_stats(m, nxg, col_, q), a, b)) return line;
   q.windowed = true;
   diag::SurfaceStats st;
-  for (int pass = 0; pass < 5; ++pass) {
+  // Refit until the line stops moving (the window follows it); the pass
+  // after the last refit measures the deviations from the final line.
+  bool moved = true;
+  for (int pass = 0; pass < kMaxPasses && moved; ++pass) {
     if (!chord_of(a, b, m.R, q.mx, q.my, q.tx, q.ty, len)) return line;
     q.margin = 1 + 0.5 * std::fabs(b);
     q.s_fit = 0.25 * len;
     q.s_dev = 0.45 * len;
     st = diag::surface_stats(m, nxg, col_, q);
-    if (pass == 4) break;  // the last pass measures deviations from the final line
-    if (!fit_line(st, a, b)) return line;
+    Real a1 = 0, b1 = 0;
+    if (!fit_line(st, a1, b1)) return line;
+    moved = std::fabs(b1 - b) > 1e-14 * (1 + std::fabs(b)) || std::fabs(a1 - a) > 1e-12 * m.R;
+    a = a1;
+    b = b1;
     line.points = int(st.n);
   }
+  if (!chord_of(a, b, m.R, q.mx, q.my, q.tx, q.ty, len)) return line;
+  q.margin = 1 + 0.5 * std::fabs(b);
+  q.s_fit = 0.25 * len;
+  q.s_dev = 0.45 * len;
+  st = diag::surface_stats(m, nxg, col_, q);
   const Real h = setup_->global.h;
   const DrumShape& sh = setup_->shape;
   line.valid = true;
@@ -132,6 +149,7 @@ std::vector<ProfilePoint> DrumDiagnostics::sample(const State& s, const diag::Sa
     p.u_total = h(k, diag::kSampleU) * ex + h(k, diag::kSampleV) * ey;
     p.u_minus_rigid = (h(k, diag::kSampleU) - ur) * ex + (h(k, diag::kSampleV) - vr) * ey;
     valid[k] = h(k, diag::kSampleOwned) > 0.5 && h(k, diag::kSampleValid) > 0.5;
+    p.valid = valid[k] != 0;
   }
   return pts;
 }

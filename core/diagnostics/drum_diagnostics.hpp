@@ -50,6 +50,7 @@ struct ProfilePoint {
   Real u_total = 0;        // lab-frame velocity along the downhill chord direction
   Real u_minus_rigid = 0;  // the same minus rigid rotation Omega x r
   Real alpha = 0;
+  bool valid = false;  // all interpolation faces open
 };
 
 struct DrumFigures {

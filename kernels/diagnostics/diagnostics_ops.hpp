@@ -19,6 +19,10 @@ namespace drum::diag {
 // n_global[0] * n_global[2] entries.
 void scan_columns(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ColumnData& col);
 
+// Second pass, after j_top is reduced over the ranks (max): this block's
+// partial impurity of every column (0 elsewhere; sum over the ranks).
+void column_impurity(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ColumnData& col);
+
 // Which columns of global layer gk enter a surface reduction, in units of h
 // relative to the drum axis (m: the drum metric).
 struct SurfaceQuery {

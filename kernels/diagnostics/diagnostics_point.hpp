@@ -12,7 +12,10 @@
 // (relative to the axis): exact for a plane cut by exact volume fractions,
 // second order (h^2 y_s''/24) for a curved surface. Crossings alpha = 1/2
 // between vertical neighbours are counted to accept only single-valued
-// columns (one grain-below/air-above crossing, no air-below/grain-above).
+// columns (one grain-below/air-above crossing, no air-below/grain-above)
+// whose cells more than kPureBand cells from that crossing are pure (alpha
+// within kImpurityMax in total of 1 below it and of 0 above it): grains in
+// the air above the surface or bubbles in the bed would shift H.
 //
 // Velocity at a point: bilinear interpolation of each MAC component between
 // its four nearest faces in the cross-section layer (exact for linear
@@ -31,9 +34,15 @@ struct ColumnData {
   View1<Real> excess;  // sum kappa (alpha - 1/2) over the column, units of cells
   View1<int> n_top;    // crossings with grains below, air above
   View1<int> n_base;   // crossings with air below, grains above
-  View1<int> air_lo;   // lowest global j of an open air cell (alpha < 1/2)
-  View1<int> air_hi;   // highest global j of an open air cell
+  View1<int> air_lo;   // lowest global j of an open pure-air cell (alpha < kAirAlpha)
+  View1<int> air_hi;   // highest global j of an open pure-air cell
+  View1<int> j_top;    // global j of the lower cell of the highest top crossing
+  View1<Real> impurity;  // sum kappa |alpha - pure| beyond kPureBand cells of j_top
 };
+
+constexpr Real kAirAlpha = Real(0.01);    // a cell this empty separates grains from the bed
+constexpr int kPureBand = 4;              // cells either side of the crossing that may be mixed
+constexpr Real kImpurityMax = Real(0.05);  // cells of impurity a column may hold (H error <= 0.05 h)
 
 constexpr int kNoAirLo = 1 << 30;
 constexpr int kNoAirHi = -(1 << 30);

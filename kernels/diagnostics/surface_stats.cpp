@@ -6,7 +6,7 @@
 namespace drum::diag {
 
 SurfaceStats surface_stats(const geom::DrumMetric& m, int nx_global, const ColumnData& col, const SurfaceQuery& q) {
-  const View1<Real> excess = col.excess;
+  const View1<Real> excess = col.excess, impurity = col.impurity;
   const View1<int> n_top = col.n_top, n_base = col.n_base;
   Range3 r;
   r.hi = {{nx_global, 1, 1}};
@@ -15,7 +15,7 @@ SurfaceStats surface_stats(const geom::DrumMetric& m, int nx_global, const Colum
       "diagnostics::surface_stats", r,
       KOKKOS_LAMBDA(const int gi, const int, const int, SurfaceStats& acc) {
         const int c = gi + nx_global * q.gk;
-        if (n_top(c) != 1 || n_base(c) != 0) return;
+        if (n_top(c) != 1 || n_base(c) != 0 || impurity(c) > kImpurityMax) return;
         const Real xl = m.X(gi), xr = m.X(gi + 1);
         const Real edge = geom::half_chord(m.R, kmath::max(kmath::fabs(xl), kmath::fabs(xr)));
         const Real X = Real(0.5) * (xl + xr), H = excess(c);
