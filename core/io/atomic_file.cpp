@@ -105,6 +105,18 @@ void write_file_atomic(const std::string& path, const std::string& data) {
   fsync_dir(dir_name(path));
 }
 
+std::string space_problem(const std::string& dir, unsigned long long bytes) {
+  const std::string probe = dir + "/.drum_space_probe." + std::to_string(long(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) return std::strerror(errno);
+  const int rc = ::fallocate(fd, 0, 0, off_t(bytes));
+  const int err = errno;
+  ::close(fd);
+  ::unlink(probe.c_str());
+  if (rc == 0 || err == EOPNOTSUPP || err == ENOSYS) return "";
+  return std::strerror(err);
+}
+
 std::string folder_problem(const std::string& dir) {
   struct stat st;
   if (::stat(dir.c_str(), &st) != 0) return std::strerror(errno);

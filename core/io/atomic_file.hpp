@@ -39,6 +39,14 @@ void ensure_directory(const std::string& dir);
 // strerror text of why not (ENOENT, ENOTDIR, EACCES, EROFS ...).
 std::string folder_problem(const std::string& dir);
 
+// "" if `bytes` more bytes fit in `dir` now, else strerror of why not
+// (ENOSPC, EFBIG under a file-size limit). Allocates and frees a probe file
+// with fallocate(2); file systems without fallocate are not checked. The
+// HDF5 writers call it first: HDF5 1.10 cannot recover from a failed close
+// (its file object stays half-destroyed and crashes MPI_Finalize), so a
+// full disk must be caught before HDF5 writes anything.
+std::string space_problem(const std::string& dir, unsigned long long bytes);
+
 // Folder part of a path ("." when there is none) and the last component.
 std::string dir_name(const std::string& path);
 std::string base_name(const std::string& path);

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/file_seal.hpp"
 #include "core/io/hdf5_util.hpp"
 #include "core/io/pack_block.hpp"
 
@@ -14,7 +15,7 @@ namespace drum::io {
 namespace {
 
 const char* const kFormat = "drum_kokkos checkpoint";
-const double kFormatVersion = 1;
+const double kFormatVersion = 2;  // 2: sealed (core/io/file_seal.hpp)
 
 struct Item {
   std::string name;
@@ -131,6 +132,18 @@ Metadata read_metadata(hid_t file) {
   return meta;
 }
 
+// A generous upper bound of the file's size: data, scene text, user block
+// and HDF5's metadata (a few KiB per dataset).
+unsigned long long checkpoint_bytes(const Grid& g, const State& s, const std::string& scene_text) {
+  unsigned long long bytes = kSealBytes + scene_text.size() + 16384;
+  for (const Item& it : items_of(s, g.dim)) {
+    Int3 n = g.n_global;
+    if (it.family >= 0) n[it.family] += 1;
+    bytes += 8ull * (unsigned long long)(n[0]) * (unsigned long long)(n[1]) * (unsigned long long)(n[2]) + 4096;
+  }
+  return bytes;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, const State& s,
@@ -145,11 +158,15 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, con
   if (rank == 0) {
     const std::string problem = folder_problem(dir_name(path));
     st.check(problem.empty(), "cannot write checkpoint " + path + ": " + problem);
+    const unsigned long long bytes = checkpoint_bytes(g, s, scene_text);
+    const std::string full = problem.empty() ? space_problem(dir_name(path), bytes) : "";
+    st.check(full.empty(), "cannot write checkpoint " + path + ": " + full + " (it needs about " +
+                               std::to_string(bytes / 1024) + " KiB)");
   }
   st.raise(comm);
   {
     h5::Quiet quiet;
-    h5::Id file = h5::create_file(tmp, comm);
+    h5::Id file = h5::create_file(tmp, comm, kSealBytes);
     st.check(file.valid(), "cannot create checkpoint " + tmp);
     const hid_t f = file.get();
     for (const Item& it : items_of(s, g.dim)) {
@@ -178,6 +195,7 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, con
   MPI_Barrier(comm);
   try {
     st.raise(comm);
+    seal_file(tmp, kFormat, comm);
   } catch (const IoError&) {
     if (rank == 0) ::unlink(tmp.c_str());
     throw;
@@ -247,6 +265,10 @@ CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Gri
     const int err = errno;
     st.check(readable, "cannot read checkpoint " + path + ": " + std::strerror(err));
   }
+  st.raise(comm);
+  // The seal first: libhdf5 and MPI-IO never parse a damaged file.
+  const std::string damaged = check_seal(path, kFormat, comm);
+  st.check(damaged.empty(), "cannot read checkpoint " + path + ": " + damaged);
   st.raise(comm);
   const std::string scene = h5::broadcast(expected_scene_text, comm);
   h5::Quiet quiet;

@@ -8,7 +8,9 @@
 // dataset /scene_toml; caller metadata as string attributes of /metadata.
 // Every dataset carries a checksum (sum over its elements of a hash of the
 // global index and the bits, independent of the rank count), so bit rot is
-// caught on read. Written in parallel with collective transfers under a
+// caught on read, and the whole file is sealed (core/io/file_seal.hpp: size
+// and digest in a 512-byte HDF5 user block), so a truncated or damaged file
+// is refused before HDF5 parses it. Written in parallel with collective transfers under a
 // temporary name and renamed by rank 0 when all ranks have closed it.
 //
 // read_checkpoint restores interior cells and faces bit for bit. Ghost

@@ -88,6 +88,15 @@ std::string SnapshotWriter::write(double t, const std::vector<NamedField>& cells
   entry.index = next_;
   entry.t = t;
   h5::Status st;
+  if (rank_ == 0) {  // a full disk is caught before HDF5 writes (see space_problem)
+    const unsigned long long bytes =
+        8ull * (unsigned long long)(g.n_global[0]) * (unsigned long long)(g.n_global[1]) *
+            (unsigned long long)(g.n_global[2]) * (cells.size() + (u ? 3 : 0)) + 16384 + 4096 * (cells.size() + 1);
+    const std::string full = space_problem(out_dir_ + "/fields", bytes);
+    st.check(full.empty(), "cannot write snapshot " + path + ": " + full + " (it needs about " +
+                               std::to_string(bytes / 1024) + " KiB)");
+  }
+  st.raise(comm_);
   {
     h5::Quiet quiet;
     h5::Id file = h5::create_file(tmp, comm_);

@@ -70,9 +70,11 @@ Id mpio_access(MPI_Comm comm) {
 
 }  // namespace
 
-Id create_file(const std::string& path, MPI_Comm comm) {
+Id create_file(const std::string& path, MPI_Comm comm, hsize_t userblock) {
   Id fapl = mpio_access(comm);
-  return Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+  Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  if (userblock > 0 && H5Pset_userblock(fcpl.get(), userblock) < 0) return Id();
+  return Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
 }
 
 Id open_file(const std::string& path, MPI_Comm comm) {

@@ -69,8 +69,10 @@ class Status {
   std::string msg_;
 };
 
-// Collective create (truncating) / read-only open with the MPI-IO driver.
-Id create_file(const std::string& path, MPI_Comm comm);
+// Collective create (truncating) / read-only open with the MPI-IO driver;
+// userblock > 0 reserves that many leading bytes (a power of 2 >= 512) that
+// HDF5 skips (core/io/file_seal.hpp writes its header there).
+Id create_file(const std::string& path, MPI_Comm comm, hsize_t userblock = 0);
 Id open_file(const std::string& path, MPI_Comm comm);
 
 // A hyperslab of a dataset of rank 3 (z, y, x) or 4 (z, y, x, comp).

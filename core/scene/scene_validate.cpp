@@ -5,6 +5,7 @@
 // a grain must be small against the drum (d_p < R/10) and denser than air.
 // Each failure is one line "KEY = VALUE: must ..." (InputError).
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/scene/scene.hpp"
@@ -18,6 +19,8 @@ namespace {
 constexpr int kMinCells = 8;       // below this the wall cuts every cell and the bed has no interior
 constexpr int kMaxCells2 = 65536;  // keeps cell counts in int range
 constexpr int kMaxCells3 = 4096;
+constexpr int kMinLayers3 = 2;      // cells between the symmetry plane and the end wall (3D)
+constexpr long kMaxLayers3 = 65536;
 
 std::string show(Real x) {
   std::string s = format_real(x);
@@ -86,6 +89,22 @@ void check_material(const Scene& s) {
   }
 }
 
+// 3D: the half length W/2 is cut into layers of the cross-section's cell
+// size h = 2R/cells (core/geometry/drum_grid.cpp rounds the same way); one
+// layer would put the symmetry plane and the end wall on the same cell.
+void check_layers(const Scene& s) {
+  const Real layers = 0.5 * s.drum.length * s.grid.cells / (2 * s.drum.radius);
+  char n[32];
+  std::snprintf(n, sizeof n, "%.3g", layers);
+  const std::string head = "grid.cells = " + std::to_string(s.grid.cells) + ": ";
+  if (!(layers <= Real(kMaxLayers3)))
+    throw InputError(head + "drum.length = " + show(s.drum.length) + " m in 3D makes " + n +
+                     " cells along z, must be <= " + std::to_string(kMaxLayers3));
+  if (std::lround(layers) < kMinLayers3)
+    throw InputError(head + "too coarse for drum.length = " + show(s.drum.length) + " m in 3D (W/2 spans " + n +
+                     " cells, must be >= " + std::to_string(kMinLayers3) + ")");
+}
+
 void check_numerics(const Scene& s) {
   const auto& g = s.grid;
   if (g.dim != 2 && g.dim != 3) fail("grid.dim", g.dim, "must be 2 or 3");
@@ -93,10 +112,17 @@ void check_numerics(const Scene& s) {
   if (g.cells < kMinCells) fail("grid.cells", g.cells, "too coarse, must be >= " + std::to_string(kMinCells));
   if (g.cells > max_cells) fail("grid.cells", g.cells, "must be <= " + std::to_string(max_cells) + " in " +
                                                            std::to_string(g.dim) + "D");
+  if (g.dim == 3) check_layers(s);
   const auto& t = s.time;
   if (t.revs != 0) {
     if (!(t.revs > 0)) fail("time.revs", t.revs, "must be > 0");
     if (s.drum.omega == 0) fail("time.revs", t.revs, "needs drum.omega != 0 (give time.end for a drum at rest)");
+    // The loader turns revs into end = revs 2 pi / |omega|; a tiny omega or
+    // a huge revs must not make that infinite (or a tiny one make it 0).
+    const Real end = t.revs * 2 * M_PI / std::fabs(s.drum.omega);
+    if (!(std::isfinite(end) && end > 0))
+      fail("time.revs", t.revs, "with drum.omega = " + show(s.drum.omega) + " gives time.end = " + show(end) +
+                                    " s, must be finite and > 0");
   } else {
     require_positive("time.end", t.end);
   }
