@@ -1,5 +1,7 @@
 #include "core/stepper/stepper.hpp"
 
+#include <mpi.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -178,12 +180,22 @@ StepStats Stepper::step() {
   if (!initialised_ && st.step == 0) initialise_pressure();
   initialised_ = true;
   StepStats out;
+  double t0 = MPI_Wtime();
+  const auto lap = [&t0](double& acc) {
+    Kokkos::fence();
+    const double t1 = MPI_Wtime();
+    acc += t1 - t0;
+    t0 = t1;
+  };
   out.dt = time_step();
   vof_.set_sequence(st.step);
   out.vof_substeps = vof_.advect(st.alpha, st.c, st.u, out.dt).substeps;
+  lap(out.seconds.vof);
   split_velocity();
   update_properties();
+  lap(out.seconds.rheology);
   momentum::momentum_rhs(g, predictor_inputs(), out.dt, rhs_);
+  lap(out.seconds.momentum);
   const viscous::SolveStats vs = visc_.solve(w_, rhs_, out.dt, opt_.viscous_tol, opt_.viscous_max_cycles);
   for (int f = 0; f < g.dim; ++f) {
     const ScalarField u = st.u[f], U = urig_[f], w = w_[f];
@@ -191,9 +203,11 @@ StepStats Stepper::step() {
       u(i, j, k) = U(i, j, k) + w(i, j, k);
     });
   }
+  lap(out.seconds.viscous);
   out.viscous_iterations = vs.iterations;
   out.viscous_residual = vs.final_residual;
   const pressure::SolveStats ps = project(out.dt);
+  lap(out.seconds.pressure);
   out.poisson_iterations = ps.iterations;
   out.poisson_residual = ps.final_residual;
   out.max_u = s_.dec->max(momentum::max_abs(g, st.u, s_.geom.aperture));

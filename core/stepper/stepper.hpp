@@ -39,6 +39,10 @@ struct StepStats {
   Real viscous_residual = 0;
   Real max_u = 0;     // max |u_f| over the faces after the step (global)
   long nonfinite = 0;  // NaN/inf values of u and p after the step (global)
+  // Wall seconds of the phases on this rank (device fenced at each phase end).
+  struct Phases {
+    double vof = 0, rheology = 0, momentum = 0, viscous = 0, pressure = 0;
+  } seconds;
 };
 
 struct StepperOptions {

@@ -52,13 +52,13 @@ struct ViscousCoef {
   Real cross_theta_min = 0;  // floor of theta in the cross differences (see shear_stress)
 };
 
-KOKKOS_INLINE_FUNCTION void shift(int a, int s, int& i, int& j, int& k) {
+KOKKOS_FORCEINLINE_FUNCTION void shift(int a, int s, int& i, int& j, int& k) {
   if (a == 0) i += s; else if (a == 1) j += s; else k += s;
 }
 
 // Difference quotient of family f along axis a between faces q - e_a and q.
 template <class X>
-KOKKOS_INLINE_FUNCTION Real face_diff(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k,
+KOKKOS_FORCEINLINE_FUNCTION Real face_diff(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k,
                                       Real th_min = 0) {
   int im = i, jm = j, km = k;
   shift(a, -1, im, jm, km);
@@ -82,7 +82,7 @@ KOKKOS_INLINE_FUNCTION Real face_diff(const ViscousCoef& c, const X& x, int f, i
 // extrapolation over h: an O(h) stress error, like the one-sided closure;
 // dropping it would be an O(1) stress error and a first-order solution).
 template <class X>
-KOKKOS_INLINE_FUNCTION Real shear_stress(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k,
+KOKKOS_FORCEINLINE_FUNCTION Real shear_stress(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k,
                                          int inward) {
   const Real eta = c.eta_e[3 - f - a](i, j, k);
   if (eta == Real(0)) return Real(0);
@@ -101,7 +101,7 @@ KOKKOS_INLINE_FUNCTION Real shear_stress(const ViscousCoef& c, const X& x, int f
 
 // Normal stress s_ff in the cell c (between faces c and c + e_f).
 template <class X>
-KOKKOS_INLINE_FUNCTION Real normal_stress(const ViscousCoef& c, const X& x, int f, int i, int j, int k) {
+KOKKOS_FORCEINLINE_FUNCTION Real normal_stress(const ViscousCoef& c, const X& x, int f, int i, int j, int k) {
   int ip = i, jp = j, kp = k;
   shift(f, 1, ip, jp, kp);
   return Real(2) * c.eta_c(i, j, k) * face_diff(c, x, f, f, ip, jp, kp);
@@ -109,7 +109,7 @@ KOKKOS_INLINE_FUNCTION Real normal_stress(const ViscousCoef& c, const X& x, int 
 
 // div(2 eta D(x)) at face p of family f (an active face).
 template <class X>
-KOKKOS_INLINE_FUNCTION Real viscous_force(const ViscousCoef& c, const X& x, int f, int i, int j, int k) {
+KOKKOS_FORCEINLINE_FUNCTION Real viscous_force(const ViscousCoef& c, const X& x, int f, int i, int j, int k) {
   int im = i, jm = j, km = k;
   shift(f, -1, im, jm, km);
   Real F = normal_stress(c, x, f, i, j, k) - normal_stress(c, x, f, im, jm, km);

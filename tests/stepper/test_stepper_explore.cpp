@@ -30,8 +30,11 @@ TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
   DrumSetup s = make_drum_setup(scene, MPI_COMM_SELF);
   Stepper st(s, scene);
   const Grid& g = s.local();
+  StepStats::Phases tot;
   for (int it = 0; it < steps; ++it) {
     const StepStats ss = st.step();
+    tot.vof += ss.seconds.vof; tot.rheology += ss.seconds.rheology; tot.momentum += ss.seconds.momentum;
+    tot.viscous += ss.seconds.viscous; tot.pressure += ss.seconds.pressure;
     auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), st.density());
     Real mb = 0, ma = 0;
     int loc[3] = {0, 0, 0};
@@ -68,4 +71,6 @@ TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
                 s.state.t, ss.dt, mb, ma, loc[0], loc[1], loc[2], ss.viscous_iterations, ss.viscous_residual,
                 ss.poisson_iterations, ss.vof_substeps);
   }
+  std::printf("seconds: vof %.3f rheology %.3f momentum %.3f viscous %.3f pressure %.3f\n", tot.vof, tot.rheology,
+              tot.momentum, tot.viscous, tot.pressure);
 }
