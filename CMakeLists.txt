@@ -10,7 +10,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ASan + UBSan for every target built here (tests/sanitize.sh builds
+# build-asan/ with it). UBSan findings abort (-fno-sanitize-recover) so a
+# test cannot pass with a report in its log. Third-party libraries (Kokkos,
+# Open MPI, HDF5) stay uninstrumented.
 option(DRUM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(DRUM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- Kokkos: Debian's 3.4.1 (Trilinos) or an upstream Kokkos 4 via Kokkos_ROOT.
 find_package(Kokkos REQUIRED)
@@ -49,10 +57,6 @@ find_package(PNG REQUIRED)
 
 add_library(drum_warnings INTERFACE)
 target_compile_options(drum_warnings INTERFACE -Wall -Wextra)
-if(DRUM_SANITIZE)
-  target_compile_options(drum_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(drum_warnings INTERFACE -fsanitize=address,undefined)
-endif()
 
 add_subdirectory(kernels)
 add_subdirectory(core)

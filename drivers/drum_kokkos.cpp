@@ -1,7 +1,9 @@
 // drum_kokkos: the thin main. MPI, then the command line (parsed and
 // validated before Kokkos starts, so bad input prints its one line and
 // nothing else), then Kokkos and the subcommand (core/app/run_app.hpp).
-// Exit status: 0 ok, 2 bad input (one line on stderr), 3 unstable run.
+// Exit status: 0 ok, 2 bad input (one line on stderr), 3 unstable run,
+// 4 output failed during the run (disk full, folder removed: one line; the
+// files written before stay complete, see core/io/atomic_file.hpp).
 #include <mpi.h>
 
 #include <Kokkos_Core.hpp>
@@ -12,6 +14,7 @@
 
 #include "core/app/run_app.hpp"
 #include "core/cli/options.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace {
 
@@ -50,6 +53,9 @@ int main(int argc, char** argv) {
     } catch (const drum::InputError& e) {
       report(rank, e.what());
       status = 2;
+    } catch (const drum::io::IoError& e) {  // collective: every rank throws the same line
+      report(rank, e.what());
+      status = 4;
     }
     Kokkos::finalize();
   }

@@ -42,9 +42,48 @@ printf '%s[wind]\nspeed = 3.0\n' "$GOOD_SCENE" >"$FX/unknown_section.toml"
 printf '%s[species2]\nrho_p = 1230\nd_p = 1e-3\nmu_s = 0.5\nmu_2 = 0.45\n' "$GOOD_SCENE" >"$FX/bad_species.toml"
 printf '%s[species2]\nrho_p = 1230\n' "$GOOD_SCENE" >"$FX/half_species.toml"
 printf '%s' "$GOOD_SCENE" | sed 's/^end = 1.0/end = 1.0\nrevs = 2.0/' >"$FX/end_and_revs.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^mu_2 = 0.6/mu_2 = inf/' >"$FX/inf_mu2.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^radius = 0.1/radius = -inf/' >"$FX/minus_inf_radius.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^cells = 32/cells = nan/' >"$FX/nan_cells.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^d_p = 1e-3/d_p = 1e999/' >"$FX/huge_dp.toml"
+printf '%s[species2]\nrho_p = 1230\nd_p = nan\nmu_s = 0.4\nmu_2 = 0.6\n' "$GOOD_SCENE" >"$FX/nan_species.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^radius = 0.1/radius = "0.1"/' >"$FX/string_radius.toml"
+printf '%s' "$GOOD_SCENE" | sed 's/^fill = 0.3/fill = 1.0/' >"$FX/full_drum.toml"
+printf '%s[output]\npictures = 1\n' "$GOOD_SCENE" >"$FX/int_pictures.toml"
+printf 'drum = 3\n%s' "$GOOD_SCENE" | sed 's/^\[drum\]$/[drum2]/' >"$FX/drum_not_table.toml"
+: >"$FX/empty.toml"
+printf '\000\377\376garbage\000\n' >"$FX/garbage.toml"
 mkdir -p "$FX/folder.toml"
 echo "not a folder" >"$FX/file"
-fixture_state() { (cd "$FX" && find . -printf '%p %s %T@\n' | sort | md5sum); }
+
+# Restart fixtures: one real run's checkpoint, then damaged copies of it.
+RUN_ARGS=(--cells 16 --time 0.001 --quiet)
+if ! (cd "$SCRATCH" && "$K" "${RUN_ARGS[@]}" --out "$FX/run" >/dev/null 2>"$SCRATCH/fixture.err") ||
+  [ ! -s "$FX/run/checkpoint.h5" ]; then
+  echo "bad_input: cannot make the restart fixture: $(cat "$SCRATCH/fixture.err")" >&2
+  exit 1
+fi
+CKPT="$FX/run/checkpoint.h5"
+CKPT_SIZE=$(stat -c %s "$CKPT")
+mkdir -p "$FX/truncated" "$FX/corrupt" "$FX/empty" "$FX/text" "$FX/folder/checkpoint.h5"
+head -c $((CKPT_SIZE / 2)) "$CKPT" >"$FX/truncated/checkpoint.h5"
+# Corrupt: 8 bytes in the middle of the file flipped (plain python3: no h5py needed).
+cp "$CKPT" "$FX/corrupt/checkpoint.h5"
+python3 - "$FX/corrupt/checkpoint.h5" <<'PY' || exit 1
+import os, sys
+off = os.path.getsize(sys.argv[1]) // 2
+with open(sys.argv[1], "r+b") as out:
+    out.seek(off)
+    b = out.read(8)
+    out.seek(off)
+    out.write(bytes(x ^ 0x5A for x in b))
+PY
+: >"$FX/empty/checkpoint.h5"
+echo "not a checkpoint" >"$FX/text/checkpoint.h5"
+# Names, sizes and file mtimes; not folder mtimes: Open MPI's MPI-IO (OMPIO)
+# creates and removes a shared-file-pointer file next to a file it opens,
+# even read-only, which touches the restart folder's mtime and nothing else.
+fixture_state() { (cd "$FX" && find . \( -type d -printf '%p\n' \) -o \( -printf '%p %s %T@\n' \) | sort | md5sum); }
 FX_STATE="$(fixture_state)"
 
 n=0
@@ -140,6 +179,31 @@ bad "drum.omega" --omega -inf --out @OUT@
 bad "output.pictures" --set output.pictures=maybe --out @OUT@
 bad "init.motion" --set init.motion=spinning --out @OUT@
 
+bad "material.eta_max" --set material.eta_max=nan --out @OUT@
+bad "drum.radius" --set drum.radius=inf --out @OUT@
+bad "material.mu_s" --set material.mu_s=-nan --out @OUT@
+bad "time.dt_max" --set time.dt_max=1e400 --out @OUT@
+bad "output.checkpoint_interval" --set output.checkpoint_interval=-inf --out @OUT@
+bad "drum.omega" --omega nan --out @OUT@
+bad "time.end" --time nan --out @OUT@
+bad "time.revs" --revs inf --out @OUT@
+bad "grid.cells" --cells nan --out @OUT@
+bad "grid.cells" --cells 1e3 --out @OUT@
+bad "solver.picard" --set solver.picard=inf --out @OUT@
+bad "grid.dim" --set grid.dim=nan --out @OUT@
+bad "output.pictures" --set output.pictures=nan --out @OUT@
+bad "init.motion" --set init.motion=nan --out @OUT@
+bad "material.mu_2" --scene @FX@/inf_mu2.toml --out @OUT@
+bad "drum.radius" --scene @FX@/minus_inf_radius.toml --out @OUT@
+bad "grid.cells" --scene @FX@/nan_cells.toml --out @OUT@
+bad "huge_dp.toml" --scene @FX@/huge_dp.toml --out @OUT@
+bad "species2.d_p" --scene @FX@/nan_species.toml --out @OUT@
+bad "drum.radius" --scene @FX@/string_radius.toml --out @OUT@
+bad "output.pictures" --scene @FX@/int_pictures.toml --out @OUT@
+bad "[drum] table" --scene @FX@/drum_not_table.toml --out @OUT@
+bad "drum.radius" --scene @FX@/empty.toml --out @OUT@
+bad "garbage.toml" --scene @FX@/garbage.toml --out @OUT@
+
 # ---- ranges and consistency
 bad "drum.radius" --set drum.radius=-0.1 --out @OUT@
 bad "drum.radius" --set drum.radius=0 --out @OUT@
@@ -174,12 +238,35 @@ bad "solver.viscous_tol" --set solver.viscous_tol=-1 --out @OUT@
 bad "solver.picard" --set solver.picard=-3 --out @OUT@
 bad "output.snapshot_interval" --set output.snapshot_interval=0 --out @OUT@
 bad "drum.fill" --fill 1.2
+bad "drum.fill" --scene @FX@/full_drum.toml --out @OUT@
+bad "drum.fill" --fill 1e-400 --out @OUT@
+bad "material.mu_2" --scene santos --set material.mu_s=0.55 --out @OUT@
+bad "species2.mu_2" --scene mix-density --set species2.mu_2=0.40 --out @OUT@
+bad "species2.mu_2" --scene mix-density --set species2.mu_s=0.7 --out @OUT@
+bad "grid.cells" --cells 7 --out @OUT@
+bad "grid.cells" --cells -32 --out @OUT@
+bad "grid.cells" --scene pohlman-short --cells 8 --out @OUT@
+bad "grid.cells" --scene mix-density-3d --set drum.length=100 --cells 4096 --out @OUT@
+bad "drum.length" --scene pohlman-long --set drum.length=-0.2 --out @OUT@
+
+# ---- restart files: another scene, damaged files (nothing may be written)
+bad "another scene" --restart @FX@/run "${RUN_ARGS[@]}" --fill 0.35 --out @OUT@
+bad "grid" --restart @FX@/run --cells 24 --time 0.001 --out @OUT@
+bad "truncated or corrupt" --restart @FX@/truncated "${RUN_ARGS[@]}" --out @OUT@
+bad "corrupt" --restart @FX@/corrupt "${RUN_ARGS[@]}" --out @OUT@
+bad "truncated or corrupt" --restart @FX@/empty "${RUN_ARGS[@]}" --out @OUT@
+bad "not an HDF5 file" --restart @FX@/text "${RUN_ARGS[@]}" --out @OUT@
+bad "checkpoint.h5" --restart @FX@/folder "${RUN_ARGS[@]}" --out @OUT@
+bad "--restart" --restart @FX@/file "${RUN_ARGS[@]}" --out @OUT@
 bad "material.mu_2" --scene santos --set material.mu_2=0.2
 
 # ---- output folder
 bad "$FX/file" --out @FX@/file/sub
 bad "$FX/file" --out @FX@/file
 bad "/proc/drum_out" --out /proc/drum_out/run
+bad "/sys/drum_out" --out /sys/drum_out
+bad "/dev/null" --out /dev/null/run
+bad "/dev/full" --out /dev/full
 
 # ---- sweep
 bad "1,,2" sweep --omega 1,,2 --fill 0.3 --out @OUT@
