@@ -48,6 +48,10 @@ RegimeVerdict classify_regime(const RegimeInputs& in, const RegimeThresholds& th
   s.set("period", o.detected ? io::Json(o.period) : io::Json());
   e.set("slumping", s);
   e.set("cascading", criterion("s_shape >= threshold", in.s_shape, th.s_shape, cascading));
+  io::Json r = io::Json::object();
+  r.set("test", "none of the above holds").set("holds", v.regime == "rolling");
+  e.set("rolling", r);
+  e.set("order", "centrifuging, cataracting, slumping, cascading, rolling: the first that holds");
   e.set("froude", in.froude);
   const std::vector<std::string> expected = mellmann_regimes(in.froude);
   e.set("mellmann_expected", expected);
