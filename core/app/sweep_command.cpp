@@ -4,6 +4,7 @@
 //   sweep ... --out DIR              run the unfinished cases, then the table
 //   sweep ... --case K --out DIR     run only case K (one Slurm array task)
 //   sweep ... --merge --out DIR      only build sweep.csv and regime_map.png
+//   sweep ... --list --out DIR       print "K folder omega fill" per case
 //
 // World rank 0 checks DIR/sweep.json against these arguments (another
 // sweep's folder is bad input, status 2, before anything is written) and
@@ -16,6 +17,7 @@
 
 #include "core/app/run_app.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/scene/text_values.hpp"
 #include "core/sweep/sweep_runner.hpp"
 #include "core/sweep/sweep_table.hpp"
 
@@ -113,6 +115,12 @@ int sweep_command(const RunOptions& o, MPI_Comm comm) {
   plan.cases = make_sweep_cases(o.sweep_omega, o.sweep_fill);
   plan.radius = o.scene.drum.radius;
   plan.write_table = o.sweep_case < 0;
+  if (o.sweep_list) {  // for job-array scripts: no check, nothing written
+    if (rank == 0)
+      for (const SweepCase& c : plan.cases)
+        std::printf("%d %s %s %s\n", c.index, c.name.c_str(), format_real(c.omega).c_str(), format_real(c.fill).c_str());
+    return 0;
+  }
   const int group_size = group_size_of(o, size);
   std::string error;
   std::vector<int> todo;

@@ -1,9 +1,13 @@
 // LIST parsing (see list_parser.hpp). A range's end points are exact (the
 // last value is b itself, not a + (n-1) step with its round-off), so a sweep
-// over 0.2:16:8 really contains 16.
+// over 0.2:16:8 really contains 16; inner values are rounded to 15
+// significant digits, so 0.2:0.4:3 gives 0.3, not 0.30000000000000004 (the
+// value names the sweep's case folder, omega0.3_fill...).
 #include "core/cli/list_parser.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/scene/input_error.hpp"
 #include "core/scene/text_values.hpp"
@@ -25,6 +29,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
   }
 }
 
+Real round_digits(Real x, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, double(x));
+  return Real(std::strtod(buf, nullptr));
+}
+
 std::vector<Real> parse_range(const std::vector<std::string>& f, const std::string& text,
                               const std::string& what) {
   const std::string ctx = what + " " + text;
@@ -41,7 +51,7 @@ std::vector<Real> parse_range(const std::vector<std::string>& f, const std::stri
   std::vector<Real> v(static_cast<std::size_t>(n));
   for (long long i = 0; i < n; ++i) {
     const Real t = Real(i) / Real(n - 1);
-    v[i] = log ? a * std::pow(b / a, t) : a + (b - a) * t;
+    v[i] = round_digits(log ? a * std::pow(b / a, t) : a + (b - a) * t, 15);
   }
   v.front() = a;
   v.back() = b;

@@ -61,6 +61,7 @@ void add_subcommands(CLI::App& app, RawArgs& r) {
   sweep->add_option("--case", r.sweep_case, "run only case K (0-based, omega-major) of the lists")->type_name("K");
   sweep->add_flag("--merge", r.sweep_merge, "only build sweep.csv and regime_map.png from the case folders");
   sweep->add_flag("--retry-failed", r.retry_failed, "rerun the cases recorded as failed");
+  sweep->add_flag("--list", r.sweep_list, "print the cases (K folder omega fill), one a line; run nothing");
   CLI::App* conv = app.add_subcommand("converge", "run a verification case at a ladder of resolutions");
   conv->add_option("case", r.conv_case, "the case (poisson-mms, spin-up, ...)")->type_name("CASE")->required();
   conv->add_option("--cells", r.conv_cells, "the ladder of resolutions")->type_name("N1,N2,...");

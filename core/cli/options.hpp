@@ -4,7 +4,7 @@
 //               [--dim 2|3] [--cells N] [--time T | --revs N] [--out DIR]
 //               [--set KEY=VALUE ...] [--quiet] [--restart DIR]
 //   drum_kokkos sweep --omega LIST --fill LIST [run options] [--jobs N] --out DIR
-//               [--group-size G] [--case K | --merge] [--retry-failed]
+//               [--group-size G] [--case K | --merge | --list] [--retry-failed]
 //   drum_kokkos converge CASE [--cells N1,N2,...] --out DIR
 //   drum_kokkos scenes
 //
@@ -45,6 +45,7 @@ struct RunOptions {
   int sweep_case = -1;       // sweep --case K: run only case K (job arrays); -1 = all
   bool sweep_merge = false;  // sweep --merge: only build sweep.csv and regime_map.png
   bool retry_failed = false; // sweep --retry-failed: rerun cases recorded as failed
+  bool sweep_list = false;   // sweep --list: print the cases, run and write nothing
 };
 
 struct ParsedCommandLine {

@@ -54,7 +54,7 @@ RunOptions finish_run(const RawArgs& r, RunOptions o) {
   return o;
 }
 
-// --group-size, --case, --merge and --retry-failed (the rank count is
+// --group-size, --case, --merge, --list and --retry-failed (the rank count is
 // checked by the sweep itself: the parser does not know the communicator).
 void finish_sweep_modes(const RawArgs& r, RunOptions& o) {
   if (!r.group_size.empty()) {
@@ -72,9 +72,11 @@ void finish_sweep_modes(const RawArgs& r, RunOptions& o) {
   }
   o.sweep_merge = r.sweep_merge;
   o.retry_failed = r.retry_failed;
-  if (o.sweep_merge && o.sweep_case >= 0) throw InputError("--merge: give either --case K or --merge, not both");
-  if (o.jobs > 1 && (o.sweep_merge || o.sweep_case >= 0))
-    throw InputError("--jobs " + r.jobs + ": not used with --case or --merge");
+  o.sweep_list = r.sweep_list;
+  if (int(o.sweep_merge) + int(o.sweep_case >= 0) + int(o.sweep_list) > 1)
+    throw InputError("--case, --merge, --list: give at most one of --case K, --merge and --list");
+  if (o.jobs > 1 && (o.sweep_merge || o.sweep_case >= 0 || o.sweep_list))
+    throw InputError("--jobs " + r.jobs + ": not used with --case, --merge or --list");
 }
 
 RunOptions finish_sweep(const RawArgs& r, RunOptions o) {

@@ -19,7 +19,7 @@ struct RawArgs {
   bool quiet = false;
   std::string sweep_omega, sweep_fill, jobs;
   std::string group_size, sweep_case;
-  bool sweep_merge = false, retry_failed = false;
+  bool sweep_merge = false, retry_failed = false, sweep_list = false;
   std::string conv_case, conv_cells, conv_out;
   bool conv_quiet = false;
   std::vector<std::string> given_top;  // top-level options that were given, by name

@@ -2,8 +2,8 @@
 // children at once, each `drum_kokkos run` of one case.
 //
 // Children get this process's environment without the MPI launcher's
-// variables (OMPI_*, PMIX_*, PMI_*: a child must start as its own
-// singleton, not as a rank of our job), plus DRUM_SWEEP_PARENT=<our pid>,
+// variables (PMIX_*, OMPI_COMM_WORLD_*, OMPI_MCA_orte_*, ...: a child must
+// start as its own singleton, not as a rank of our job), plus DRUM_SWEEP_PARENT=<our pid>,
 // with which a child asks the kernel to send it SIGTERM if we die (see
 // watch_sweep_parent), so a killed sweep leaves no orphan writing into a
 // folder the resumed sweep is about to clear.
@@ -35,9 +35,18 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
+bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
+
+// What mpirun (Open MPI 4: ORTE + PMIx) puts in a rank's environment; the
+// user's own MCA settings (OMPI_MCA_btl=..., ess_singleton_isolated) stay.
 bool launcher_variable(const char* kv) {
-  for (const char* p : {"OMPI_", "PMIX_", "PMI_", "OPAL_", "HYDRA_", "DRUM_SWEEP_PARENT="})
-    if (std::strncmp(kv, p, std::strlen(p)) == 0) return true;
+  for (const char* p : {"PMIX_", "PMI_", "OPAL_", "HYDRA_", "DRUM_SWEEP_PARENT="})
+    if (starts_with(kv, p)) return true;
+  if (!starts_with(kv, "OMPI_")) return false;
+  if (!starts_with(kv, "OMPI_MCA_")) return true;  // OMPI_COMM_WORLD_RANK, OMPI_UNIVERSE_SIZE, ...
+  const char* mca = kv + std::strlen("OMPI_MCA_");
+  for (const char* p : {"orte_", "ess=", "ess_base_", "pmix", "initial_wdir=", "shmem_RUNTIME"})
+    if (starts_with(mca, p)) return true;
   return false;
 }
 
