@@ -18,12 +18,24 @@ namespace drum {
 
 namespace {
 
+// The scene as a checkpoint records it: everything but when the run ends
+// (time.end, time.revs) and when it writes ([output]), which a restart may
+// change (`--restart DIR --time 20` extends a run). Physics, grid, time step
+// and solver settings must match.
+std::string restart_scene_text(const Scene& scene) {
+  Scene s = scene;
+  s.time.end = 0;
+  s.time.revs = 0;
+  s.output = Scene::Output{};
+  return s.canonical_toml();
+}
+
 // Replaces the flat bed by the checkpoint's state (t and step included); a
 // checkpoint of another scene, grid or a damaged file is bad input.
 io::Metadata restart_from(const std::string& dir, const Scene& scene, DrumSetup& s) {
   io::CheckpointInfo info;
   try {
-    info = io::read_checkpoint(dir + "/checkpoint.h5", *s.dec, s.state, scene.canonical_toml());
+    info = io::read_checkpoint(dir + "/checkpoint.h5", *s.dec, s.state, restart_scene_text(scene));
   } catch (const io::IoError& e) {
     throw InputError(std::string("--restart ") + dir + ": " + e.what());
   }
@@ -65,7 +77,7 @@ int run_command(const RunOptions& o, MPI_Comm comm) {
                    o.out_dir.c_str());
   }
   MPI_Barrier(comm);
-  return run_loop(o, s, *stepper, start);
+  return run_loop(o, s, *stepper, start, restart_scene_text(scene));
 }
 
 }  // namespace drum

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_writer.hpp"
@@ -25,7 +26,7 @@ constexpr double kTwoPi = 6.283185307179586;
 
 class RunLoop {
  public:
-  RunLoop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start);
+  RunLoop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start, std::string scene_text);
   int run();
 
  private:
@@ -42,6 +43,7 @@ class RunLoop {
 
   const RunOptions& o_;
   const Scene& scene_;
+  const std::string scene_text_;
   DrumSetup& s_;
   Stepper& stepper_;
   const bool root_;
@@ -57,8 +59,9 @@ class RunLoop {
   Progress progress_;
 };
 
-RunLoop::RunLoop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start)
-    : o_(o), scene_(o.scene), s_(s), stepper_(stepper), root_(s.dec->rank() == 0), end_(o.scene.time.end),
+RunLoop::RunLoop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start,
+                 std::string scene_text)
+    : o_(o), scene_(o.scene), scene_text_(std::move(scene_text)), s_(s), stepper_(stepper), root_(s.dec->rank() == 0), end_(o.scene.time.end),
       wall0_(MPI_Wtime()), stats_(RunStats::from_metadata(start.metadata)), fig_(state_figures(s)),
       meter_(s, mixture_params(o.scene)), limits_(instability_limits(o.scene)),
       files_(o.out_dir, s, start.restart, s.state.t, s.state.step,
@@ -120,7 +123,7 @@ void RunLoop::write_checkpoint() {
   m.emplace_back("run.picture_index", std::to_string(picture_index_));
   m.emplace_back("run.granular_volume_0", io::format_roundtrip(start_fig_.granular_volume));
   m.emplace_back("run.granular_mass_0", io::format_roundtrip(mass0_));
-  io::write_checkpoint(o_.out_dir + "/checkpoint.h5", *s_.dec, s_.state, scene_.canonical_toml(), m);
+  io::write_checkpoint(o_.out_dir + "/checkpoint.h5", *s_.dec, s_.state, scene_text_, m);
 }
 
 void RunLoop::write_summary(const std::string& status, const std::string& regime) {
@@ -211,8 +214,9 @@ int RunLoop::run() {
 
 }  // namespace
 
-int run_loop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start) {
-  RunLoop loop(o, s, stepper, start);
+int run_loop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start,
+             const std::string& scene_text) {
+  RunLoop loop(o, s, stepper, start, scene_text);
   return loop.run();
 }
 

@@ -34,6 +34,8 @@ struct RunStart {
 };
 
 // Collective over the setup's communicator; returns the exit status.
-int run_loop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start);
+// scene_text: what the checkpoints record as their scene (the restart check).
+int run_loop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start,
+             const std::string& scene_text);
 
 }  // namespace drum
