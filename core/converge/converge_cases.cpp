@@ -8,6 +8,10 @@ namespace drum {
 
 // Declarations of the case factories (defined in case_<name>.cpp).
 ConvergeCase make_poisson_mms_case();
+ConvergeCase make_spin_up_case();
+ConvergeCase make_solid_body_case();
+ConvergeCase make_solid_body_bed_case();
+ConvergeCase make_rest_case();
 ConvergeCase make_vortex_case();
 ConvergeCase make_basilisk_rotate_case();
 ConvergeCase make_basilisk_reversed_case();
@@ -17,6 +21,10 @@ const std::vector<ConvergeCase>& converge_cases() {
   static const std::vector<ConvergeCase> cases = [] {
     std::vector<ConvergeCase> v;
     v.push_back(make_poisson_mms_case());
+    v.push_back(make_spin_up_case());
+    v.push_back(make_solid_body_case());
+    v.push_back(make_solid_body_bed_case());
+    v.push_back(make_rest_case());
     v.push_back(make_vortex_case());
     v.push_back(make_basilisk_rotate_case());
     v.push_back(make_basilisk_reversed_case());
