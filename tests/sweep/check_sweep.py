@@ -11,7 +11,8 @@
    case: sweep.csv (if any) is a whole table; resumed, the cases finished
    before are not redone (record and summary mtimes unchanged), the final
    sweep.csv has all 6 rows finished.
-3. --jobs 2 without MPI: 3 cases as child processes, run.log per case.
+3. --jobs 2 without MPI: 3 cases as child processes, run.log per case; a
+   SIGKILLed --jobs sweep leaves no child running.
 4. Failing cases (a Poisson tolerance no solve reaches: every run stops
    with status 3): each recorded failed with its message, the sweep goes on
    through all of them and exits 3; rerun skips them; --retry-failed reruns.
@@ -157,6 +158,35 @@ def check_jobs(tmp):
     expect(len(rows) == 3 and all(r["status"] == "finished" for r in rows), "--jobs 2: rows not all finished")
     expect(all(os.path.isfile(os.path.join(out, r["folder"], "run.log")) for r in rows), "--jobs 2: no run.log")
     expect("as 2 processes at a time" in r.stderr and "(2 slots)" in r.stderr, "--jobs 2: not 2 processes")
+
+    # SIGKILL of the sweep alone: its children must not live on as orphans
+    # writing into folders that the resumed sweep clears.
+    out = os.path.join(tmp, "jobs_killed")
+    p = subprocess.Popen(command(["--omega", "1.45,4.08", "--fill", "0.314", "--cells", "32", "--time", "5",
+                                  "--jobs", "2", "--out", out], 1), stderr=subprocess.DEVNULL, env=ENV)
+    t0 = time.time()
+    while time.time() - t0 < 60 and len(processes_writing(out)) < 2:
+        time.sleep(0.05)
+    expect(len(processes_writing(out)) == 2, "--jobs 2: two children not seen")
+    p.kill()
+    p.wait()
+    t0 = time.time()
+    while time.time() - t0 < 20 and processes_writing(out):
+        time.sleep(0.1)
+    expect(not processes_writing(out), "--jobs 2: children outlived a SIGKILLed sweep")
+
+
+def processes_writing(out):
+    """Pids of `drum_kokkos run` processes whose command line names a folder under out."""
+    pids = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            args = open(f"/proc/{pid}/cmdline", "rb").read().split(b"\0")
+        except OSError:
+            continue
+        if b"run" in args and any(a.startswith(out.encode() + b"/") for a in args):
+            pids.append(pid)
+    return pids
 
 
 def check_failures(tmp):
