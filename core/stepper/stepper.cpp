@@ -62,6 +62,14 @@ Stepper::Stepper(DrumSetup& s, const StepperOptions& opt, const rheology::Mixtur
   rhs_ = FaceField(g, "stepper::rhs");
   urig_ = FaceField(g, "stepper::U");
   w_ = FaceField(g, "stepper::w");
+  if (opt.consistent_transport) {
+    vof_.record_fluxes(s.state.bidisperse());
+    mass_old_ = make_cell_field(g, "stepper::mass_old");
+    mass_new_ = make_cell_field(g, "stepper::mass_new");
+    mflux_ = FaceField(g, "stepper::mass_flux");
+    w_tilde_ = FaceField(g, "stepper::w_tilde");
+    w_tmp_ = FaceField(g, "stepper::w_tmp");
+  }
   momentum::rigid_rotation(g, s.geom.metric, omega, urig_);
   momentum::body_potential(g, s.geom.metric, omega, opt.gravity, phi_);
 }
@@ -74,6 +82,46 @@ void Stepper::split_velocity() {
       w(i, j, k) = u(i, j, k) - U(i, j, k);
     });
   }
+}
+
+void Stepper::cell_mass(const ScalarField& mass) {
+  const Grid& g = s_.local();
+  rheology::compute_density(g, mix_, s_.state.alpha, s_.state.c, rho_);
+  const ScalarField rho = rho_, kappa = s_.geom.kappa;
+  par_for("stepper::cell_mass", g.all_cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    mass(i, j, k) = kappa(i, j, k) * rho(i, j, k);
+  });
+}
+
+// Sub-steps so that sum_a |u_a| dt/h of each stays below 0.9 (the upwind
+// bound of the unsplit transport).
+void Stepper::transport(Real dt, Real cfl) {
+  const Grid& g = s_.local();
+  momentum::MassFluxInputs mf;
+  mf.u = s_.state.u;
+  mf.F = vof_.granular_flux();
+  if (s_.state.bidisperse()) mf.Fq = vof_.species_flux();
+  for (int a = 0; a < g.dim; ++a) mf.aperture[a] = s_.geom.aperture[a];
+  mf.dt = dt;
+  mf.rho_g1 = mix_.phi * mix_.g1.rho_p;
+  mf.rho_g2 = mix_.phi * mix_.g2.rho_p;
+  mf.rho_air = mix_.rho_air;
+  momentum::mass_fluxes(g, mf, mflux_);
+  const int nsub = std::max(1, int(std::ceil(g.dim * cfl / Real(0.9))));
+  momentum::TransportInputs in;
+  in.M = mflux_;
+  in.mass_old = mass_old_;
+  in.mass_new = mass_new_;
+  FaceField src = w_, dst = w_tilde_;
+  for (int n = 0; n < nsub; ++n) {
+    in.w = src;
+    momentum::transport_step(g, in, n, nsub, dst);
+    s_.dec->exchange(dst);
+    src = dst;
+    dst = (n % 2 == 0) ? w_tmp_ : w_tilde_;
+  }
+  if (src[0].data() != w_tilde_[0].data())
+    for (int f = 0; f < g.dim; ++f) Kokkos::deep_copy(w_tilde_[f], src[f]);
 }
 
 momentum::PredictorInputs Stepper::predictor_inputs() const {
@@ -188,13 +236,23 @@ StepStats Stepper::step() {
     t0 = t1;
   };
   out.dt = time_step();
+  const bool consistent = opt_.consistent_transport;
+  if (consistent) cell_mass(mass_old_);
   vof_.set_sequence(st.step);
-  out.vof_substeps = vof_.advect(st.alpha, st.c, st.u, out.dt).substeps;
+  const vof::VofStats vst = vof_.advect(st.alpha, st.c, st.u, out.dt);
+  out.vof_substeps = vst.substeps;
   lap(out.seconds.vof);
   split_velocity();
   update_properties();
   lap(out.seconds.rheology);
-  momentum::momentum_rhs(g, predictor_inputs(), out.dt, rhs_);
+  momentum::PredictorInputs in = predictor_inputs();
+  if (consistent) {
+    cell_mass(mass_new_);
+    const Real umax = s_.dec->max(momentum::max_abs(g, st.u, s_.geom.aperture));
+    transport(out.dt, umax * out.dt / g.h);
+    in.w_tilde = w_tilde_;
+  }
+  momentum::momentum_rhs(g, in, out.dt, rhs_);
   lap(out.seconds.momentum);
   const viscous::SolveStats vs = visc_.solve(w_, rhs_, out.dt, opt_.viscous_tol, opt_.viscous_max_cycles);
   for (int f = 0; f < g.dim; ++f) {

@@ -51,6 +51,7 @@ struct StepperOptions {
   Real poisson_tol = 1e-8, viscous_tol = 1e-8;
   int poisson_max_iterations = 200, viscous_max_cycles = 100;
   bool start_rotating = false;  // step 0 replaces u by the rigid rotation U (init.motion = solid-body)
+  bool consistent_transport = true;  // momentum carried with the VoF mass fluxes (false: advective form)
 };
 StepperOptions stepper_options(const Scene& scene);
 rheology::MixtureParams mixture_params(const Scene& scene);
@@ -80,11 +81,13 @@ class Stepper {
   vof::VofAdvector vof_;
   viscous::ViscousSolver visc_;
   std::unique_ptr<pressure::PoissonSolver> poisson_;
-  ScalarField rho_, eta_, gd_, q_, div_, air_w_, phi_;
-  FaceField rho_f_, beta_f_, rhs_, urig_, w_;
+  ScalarField rho_, eta_, gd_, q_, div_, air_w_, phi_, mass_old_, mass_new_;
+  FaceField rho_f_, beta_f_, rhs_, urig_, w_, mflux_, w_tilde_, w_tmp_;
 
   void update_properties();
   void split_velocity();  // w = u - U, ghosts included
+  void cell_mass(const ScalarField& mass);  // kappa rho(alpha, c), every stored cell
+  void transport(Real dt, Real cfl);        // w_tilde_ from w_ and the VoF fluxes
   momentum::Couplings couplings() const;
   momentum::PredictorInputs predictor_inputs() const;
   pressure::SolveStats project(Real dt);

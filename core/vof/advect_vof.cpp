@@ -97,12 +97,20 @@ VofStats VofAdvector::advect(const ScalarField& alpha, const ScalarField& c, con
   }
   ScalarField a_cur = alpha, a_nxt = a_work_, q_cur = q_a_, q_nxt = q_b_;
   const Real dts = dt / st.substeps;
+  for (int a = 0; a < g_.dim && record_; ++a) {
+    Kokkos::deep_copy(flux_[a], Real(0));
+    if (record_q_) Kokkos::deep_copy(flux_q_[a], Real(0));
+  }
   for (int s = 0; s < st.substeps; ++s) {
     begin_step(g_, a_cur, species ? c : ScalarField(), cc_, q_cur, c0_);
     substep(a_cur, a_nxt, q_cur, q_nxt, u, dts, species);
     if (species) end_step(g_, a_cur, q_cur, c);
   }
   if (a_cur.data() != alpha.data()) Kokkos::deep_copy(alpha, a_cur);
+  for (int a = 0; a < g_.dim && record_; ++a) {
+    dec_.exchange(flux_[a], g_, a);
+    if (record_q_) dec_.exchange(flux_q_[a], g_, a);
+  }
   fill_ghosts(alpha);
   if (species) fill_ghosts(c);
   return st;
@@ -125,6 +133,8 @@ void VofAdvector::substep(ScalarField& a_cur, ScalarField& a_nxt, ScalarField& q
     f.cc = cc_;
     f.u = u[axis];
     if (species) { f.q = q_cur; f.q_new = q_nxt; f.c0 = c0_; }
+    if (record_) f.flux = flux_[axis];
+    if (record_q_ && species) f.flux_q = flux_q_[axis];
     if (cut_) {
       group_room(g_, met_, u[axis], axis, dt, room_);
       dec_.exchange(room_);
@@ -140,6 +150,13 @@ void VofAdvector::substep(ScalarField& a_cur, ScalarField& a_nxt, ScalarField& q
     }
   }
   ++steps_;
+}
+
+void VofAdvector::record_fluxes(bool species) {
+  record_ = true;
+  if (flux_[0].size() == 0) flux_ = FaceField(g_, "vof::flux");
+  if (species && flux_q_[0].size() == 0) flux_q_ = FaceField(g_, "vof::flux_q");
+  record_q_ = species;
 }
 
 Real VofAdvector::granular_volume(const ScalarField& alpha) const {

@@ -62,6 +62,13 @@ class VofAdvector {
   // a stepper sets it from its step number so that a restarted run sweeps in
   // the same order as an uninterrupted one.
   void set_sequence(long n) { steps_ = n; }
+  // From the next advect() on, every step also records the granular volume
+  // (and species-1 volume) through each face summed over its sweeps and
+  // sub-steps, in units of h^d, ghost faces exchanged: the mass fluxes the
+  // momentum transport must use to be consistent with the VoF.
+  void record_fluxes(bool species);
+  const FaceField& granular_flux() const { return flux_; }
+  const FaceField& species_flux() const { return flux_q_; }
 
  private:
   const Decomposition& dec_;
@@ -73,6 +80,8 @@ class VofAdvector {
   long steps_ = 0;
   Plic plic_;
   ScalarField a_work_, q_a_, q_b_, cc_, c0_, room_;
+  FaceField flux_, flux_q_;
+  bool record_ = false, record_q_ = false;
 
   void allocate();
   Real max_cfl(const FaceField& u, Real dt) const;

@@ -6,6 +6,7 @@
 //   rigid_rotation    U on every stored face, discretely divergence free
 //   body_potential    Phi = -g y + Omega^2 |r|^2 / 2 at the cell centres
 //   face_density      rho_f and beta_f = 1/rho_f on every face with both cells stored
+//   mass_fluxes, transport_step   consistent transport of w with the VoF mass fluxes
 //   momentum_rhs      b = rho_f (w/dt - u.grad w - Omega x w) + rho_f grad Phi - grad p
 //   explicit_acceleration   a = beta_f (rho_f grad Phi - grad p) - u.grad w - Omega x w
 //   divergence_rhs    d = sum_f +-a_f u_f / (h dt) per open cell (Poisson rhs
@@ -26,12 +27,35 @@ struct Couplings {
 
 // The terms of the predictor that do not depend on the unknown: u the whole
 // velocity (advecting), w the deviation (advected), p^n, Phi, rho_f.
+// w_tilde: w transported consistently with the VoF (transport_step); when
+// empty, the advective form u.grad w (first-order upwind) is used instead.
 struct PredictorInputs {
-  FaceField u, w, rho_f;
+  FaceField u, w, w_tilde, rho_f;
   ScalarField p, phi;
   Couplings cpl;
   Real omega = 0;
 };
+
+// The VoF step's face fluxes (core/vof record_fluxes: F granular, Fq
+// species-1 volume, units h^d; Fq[0] empty when mono-disperse) and the face
+// velocity it used; rho_g = phi rho_p per species.
+struct MassFluxInputs {
+  FaceField u, F, Fq;
+  ScalarField aperture[3];
+  Real dt = 0, rho_g1 = 0, rho_g2 = 0, rho_air = 0;
+};
+// M: mass flux through every stored face, kg / h^d (transport_momentum.cpp).
+void mass_fluxes(const Grid& g, const MassFluxInputs& in, const FaceField& M);
+
+// Staggered consistent transport of w (transport_momentum.cpp): mass_old and
+// mass_new are kappa rho per cell before and after the VoF step (ghosts
+// valid), M the mass fluxes, w the deviation (ghost faces valid).
+struct TransportInputs {
+  FaceField M, w;
+  ScalarField mass_old, mass_new;
+};
+// Sub-step `sub` of `nsub`: w_new from in.w (interior faces of the block).
+void transport_step(const Grid& g, const TransportInputs& in, int sub, int nsub, const FaceField& w_new);
 
 void rigid_rotation(const Grid& g, const geom::DrumMetric& m, Real omega, const FaceField& U);
 void body_potential(const Grid& g, const geom::DrumMetric& m, Real omega, Real gravity, const ScalarField& phi);

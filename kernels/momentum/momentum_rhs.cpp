@@ -1,6 +1,7 @@
 // Right-hand side of the implicit viscous solve for w* (core/viscous):
-//   (rho_f/dt) w* - div(2 eta D w*) = rho_f (w^n/dt - u^n.grad w^n - Omega x w^n)
-//                                     + rho_f grad Phi - grad p^n.
+//   (rho_f/dt) w* - div(2 eta D w*) = rho_f (w~/dt - Omega x w^n) + rho_f grad Phi - grad p^n
+// with w~ the consistently transported w (transport_momentum.cpp), or
+// w~/dt = w^n/dt - u^n.grad w^n (advective form) when none is given.
 // The lagged pressure gradient makes the predictor incremental: in balance
 // (p = rho Phi up to the Poisson residual) the right-hand side is the
 // inertial part alone.
@@ -20,11 +21,13 @@ void for_each_face(const Grid& g, const PredictorInputs& in, int f, const char* 
   const ScalarField u[3] = {in.u[0], in.u[1], dim == 3 ? in.u[2] : ScalarField()};
   const ScalarField w[3] = {in.w[0], in.w[1], dim == 3 ? in.w[2] : ScalarField()};
   const ScalarField wf = in.w[f], rf = in.rho_f[f], c = in.cpl.c[f], p = in.p, phi = in.phi;
+  const bool transported = in.w_tilde[0].size() > 0;
+  const ScalarField wt = transported ? in.w_tilde[f] : wf;
   par_for(label, g.faces(f), KOKKOS_LAMBDA(int i, int j, int k) {
     const int il = f == 0 ? i - 1 : i, jl = f == 1 ? j - 1 : j, kl = f == 2 ? k - 1 : k;
-    const Real inertia = advection(u, wf, dim, f, i, j, k, inv_h) + coriolis(w, omega, f, i, j, k);
+    const Real adv = transported ? Real(0) : advection(u, wf, dim, f, i, j, k, inv_h);
     const Real force = face_force(c(i, j, k), rf(i, j, k), phi(il, jl, kl), phi(i, j, k), p(il, jl, kl), p(i, j, k), inv_h);
-    op(i, j, k, wf(i, j, k), rf(i, j, k), c(i, j, k), inertia, force);
+    op(i, j, k, wt(i, j, k), rf(i, j, k), c(i, j, k), adv + coriolis(w, omega, f, i, j, k), force);
   });
 }
 

@@ -46,7 +46,10 @@ void sweep(const Grid& g, const Metric& met, const Plic& plic, const SweepFields
   const ScalarField m0 = plic.m[0], m1 = plic.m[1], m2 = plic.m[2], pa = plic.a, room = f.room;
   const Real cfl_scale = dt / g.h;
   const bool species = q.size() > 0;
+  const ScalarField flux = f.flux, flux_q = f.flux_q;
+  const bool record = flux.size() > 0, record_q = species && flux_q.size() > 0;
   const int ei = axis == 0, ej = axis == 1, ek = axis == 2;
+  const int last = g.cells().hi[axis] - 1;
   par_for("vof::advect_sweep", g.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
     const Real V = met.kappa(i, j, k);
     if (Metric::cut && V <= 0) {
@@ -57,6 +60,14 @@ void sweep(const Grid& g, const Metric& met, const Plic& plic, const SweepFields
     Real Ql, Fl, Fql, Qh, Fh, Fqh;
     face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, room, axis, cfl_scale, i, j, k, Ql, Fl, Fql);
     face_flux<D>(met, u, alpha, q, m0, m1, m2, pa, room, axis, cfl_scale, i + ei, j + ej, k + ek, Qh, Fh, Fqh);
+    if (record) {
+      flux(i, j, k) += Fl;
+      if (record_q) flux_q(i, j, k) += Fql;
+      if ((axis == 0 ? i : axis == 1 ? j : k) == last) {
+        flux(i + ei, j + ej, k + ek) += Fh;
+        if (record_q) flux_q(i + ei, j + ej, k + ek) += Fqh;
+      }
+    }
     const Real dil = cc(i, j, k) * (Qh - Ql);
     const Real w = V * alpha(i, j, k) + (Fl - Fh) + dil;
     an(i, j, k) = Metric::cut ? w : w / V;

@@ -30,6 +30,11 @@ struct SweepFields {
   ScalarField cc, c0;            // frozen over the step (c0 empty without species)
   ScalarField u;                 // face velocity of the sweep axis
   ScalarField room;              // cut metric: group_room of this sweep (ghosts exchanged)
+  // Optional (empty: not recorded): the granular volume F and the species-1
+  // volume through each face of the sweep axis, in units of h^d, ADDED to
+  // these face fields (the momentum transport reads the step's sums). Every
+  // face of the block is written, its upper boundary face included.
+  ScalarField flux, flux_q;
 };
 
 void advect_sweep(const Grid& g, const BoxMetric& met, const Plic& plic, const SweepFields& f, int axis, Real dt);
