@@ -2,9 +2,11 @@
 // docs/diagnostics.md), computed by device reductions on every rank's block
 // and combined with MPI; every rank returns the same DrumFigures.
 //
-//   surface   column-equivalent heights H(x) (kernels/diagnostics), line
-//             y = a + b x fitted over the middle half of the chord, the chord
-//             being the fitted line's intersection with the wall (iterated);
+//   surface   column-equivalent heights H = h sum kappa (alpha - 1/2) of the
+//             single-valued, clean columns (kernels/diagnostics; exact for a
+//             plane), line y = a + b x fitted over the middle half of the
+//             chord, the chord being the fitted line's intersection with the
+//             wall (iterated to a fixed point);
 //             angle_deg = atan(b), > 0 when the surface rises towards +x.
 //   s_shape   (max deviation on the lower half - min deviation on the upper
 //             half) / (2 chord), over |s| <= 0.45 chord; > 0 for the
@@ -15,8 +17,8 @@
 //             midpoint lies at or below the axis, else the depth where the
 //             velocity relative to rigid rotation falls to 10% of its
 //             surface value.
-//   airborne  grains strictly between the lowest and the highest air cell
-//             of their column, / granular volume.
+//   airborne  grains strictly between the lowest and the highest pure-air
+//             cell (alpha < 0.01) of their column, / granular volume.
 //   coverage  wall length of the cut cells with alpha > 1/2 / wall length.
 // 3D: the surface is fitted on the first cell layer (symmetry plane) and on
 // the last (end wall); the axial profile samples the symmetry plane's

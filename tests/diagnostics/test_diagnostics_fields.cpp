@@ -73,9 +73,9 @@ TEST_CASE("diagnostics: an S-shaped surface gives the s_shape it was built with"
       const Real q = std::sin(M_PI * (a - s0) / w);
       return -std::copysign(A * q * q, sc_);
     };
-    auto surface = [=](Real x) {  // solve x = mx + s tx - dev(s) ty for s, return y
+    auto surface = [=](Real x) {  // solve x = mx + s tx - dev(s) ty for s (contraction 0.36), return y
       Real sv = (x - mx) / tx;
-      for (int it = 0; it < 200; ++it) sv = (x - mx + dev(sv) * ty) / tx;
+      for (int it = 0; it < 40; ++it) sv = (x - mx + dev(sv) * ty) / tx;
       return my + sv * ty + dev(sv) * tx;
     };
     const Real cx = s.shape.cx, cy = s.shape.cy;
