@@ -51,7 +51,7 @@ std::unique_ptr<Stepper> make_stepper(DrumSetup& s, const Scene& scene) {
     return std::make_unique<Stepper>(s, scene);
   } catch (const std::invalid_argument& e) {
     if (s.global.dim == 3)
-      throw InputError("--dim 3: 3D time stepping not available yet (2D cross-sections run: --dim 2)");
+      throw InputError("grid.dim = 3: 3D time stepping not available yet (2D cross-sections run: --dim 2)");
     throw InputError(std::string("scene ") + scene.name + ": " + e.what());
   }
 }

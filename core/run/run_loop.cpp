@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <utility>
 
 #include "core/io/atomic_file.hpp"
@@ -190,7 +191,12 @@ int RunLoop::run() {
   if (s_.state.step == 0) begin_fresh();
   progress_.update(s_.state.t, s_.state.step, true);
   while (!at_end()) {
-    const StepStats st = stepper_.step();
+    StepStats st;
+    try {
+      st = stepper_.step();
+    } catch (const std::exception& e) {  // a solver that gave up by throwing: same as a divergence
+      return fail(st, std::string("the time step failed: ") + e.what());
+    }
     stats_.add(st);
     fig_ = state_figures(s_);
     files_.steps_row(s_.state.step, s_.state.t, st);

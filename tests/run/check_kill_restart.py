@@ -35,6 +35,11 @@ FIELDS = ["alpha", "u_x", "u_y", "p"]
 failures = []
 
 
+def ours(text):
+    """Our stderr lines; Open MPI may add its own ("[host:pid] mca_sharedfp_...") when /tmp is busy."""
+    return [l for l in text.strip().splitlines() if l.startswith("drum_kokkos")]
+
+
 def expect(cond, what):
     if not cond:
         failures.append(what)
@@ -100,7 +105,7 @@ with tempfile.TemporaryDirectory() as tmp:
     rng = random.Random(20261213)
     killed = os.path.join(tmp, "killed")
     p = start_and_wait(killed)
-    time.sleep(rng.uniform(0.0, 0.8 * s["wall_time"]))
+    time.sleep(rng.uniform(0.0, 0.5 * s["wall_time"]))  # well before its end, even under load
     p.send_signal(signal.SIGKILL)
     p.wait()
     k_step = checkpoint_step(killed)
@@ -130,7 +135,7 @@ with tempfile.TemporaryDirectory() as tmp:
     p.send_signal(signal.SIGTERM)
     _, err = p.communicate(timeout=300)
     expect(p.returncode == 0, f"SIGTERM: status {p.returncode}: {err}")
-    expect(len(err.strip().splitlines()) == 1 and "interrupted by SIGTERM" in err, f"SIGTERM message: {err!r}")
+    expect(len(ours(err)) == 1 and "interrupted by SIGTERM" in err, f"SIGTERM message: {err!r}")
     st = json.load(open(os.path.join(term, "summary.json")))
     expect(st["status"].startswith("interrupted by SIGTERM"), f"SIGTERM summary status {st['status']!r}")
     _, t_step, t_time = fields(term)
@@ -154,7 +159,7 @@ with tempfile.TemporaryDirectory() as tmp:
     os.makedirs(os.path.join(blocked, "fields", "snap_00002.h5"))
     r = run(blocked)
     expect(r.returncode == 4, f"unwritable snapshot: status {r.returncode}")
-    expect(len(r.stderr.strip().splitlines()) == 1 and "snap_00002.h5" in r.stderr,
+    expect(len(ours(r.stderr)) == 1 and "snap_00002.h5" in r.stderr,
            f"unwritable snapshot message: {r.stderr!r}")
     for n in ("snap_00000.h5", "snap_00001.h5"):
         with h5py.File(os.path.join(blocked, "fields", n), "r") as f:

@@ -41,6 +41,11 @@ ARGS = ["--omega", "1.45", "--fill", "0.314", "--cells", "48", "--time", "0.3",
 failures = []
 
 
+def ours(text):
+    """Our stderr lines; Open MPI may add its own ("[host:pid] mca_sharedfp_...") when /tmp is busy."""
+    return [l for l in text.strip().splitlines() if l.startswith("drum_kokkos")]
+
+
 def expect(cond, what):
     if not cond:
         failures.append(what)
@@ -169,7 +174,7 @@ with tempfile.TemporaryDirectory() as tmp:
     one = os.path.join(tmp, "one")
     r = run([*ARGS, "--out", one])
     expect(r.returncode == 0, f"default run status {r.returncode}: {r.stderr}")
-    lines = r.stderr.strip().splitlines()
+    lines = ours(r.stderr)
     expect(any("steps/s" in l and "ETA" in l and "rev" in l for l in lines), f"no progress line: {r.stderr!r}")
     expect(not any("\r" in l for l in lines), "progress redrawn with \\r on a non-terminal stderr")
     expect("done" in lines[-1], f"last line: {lines[-1]!r}")
@@ -178,7 +183,7 @@ with tempfile.TemporaryDirectory() as tmp:
     two = os.path.join(tmp, "two")
     r = run([*ARGS, "--out", two, "--quiet"], ranks=2)
     expect(r.returncode == 0, f"2-rank run status {r.returncode}: {r.stderr}")
-    expect(r.stderr.strip() == "", f"--quiet printed: {r.stderr!r}")
+    expect(ours(r.stderr) == [], f"--quiet printed: {r.stderr!r}")
     s2 = check_run(two, 2)
     a, b = checkpoint(one), checkpoint(two)
     expect(a[1] == b[1], f"1 and 2 ranks took {a[1]} and {b[1]} steps")
@@ -211,13 +216,13 @@ with tempfile.TemporaryDirectory() as tmp:
     other = os.path.join(tmp, "other")
     r = run(["--omega", "1.45", "--fill", "0.3", "--cells", "48", "--out", other, "--restart", one])
     expect(r.returncode == 2, f"restart from another scene: status {r.returncode}")
-    expect(len(r.stderr.strip().splitlines()) == 1, f"restart refusal is not one line: {r.stderr!r}")
+    expect(len(ours(r.stderr)) == 1, f"restart refusal is not one line: {r.stderr!r}")
     expect(not os.path.exists(other), "a refused restart wrote its output folder")
 
     three = os.path.join(tmp, "three")
     r = run(["--scene", "mix-density-3d", "--cells", "24", "--time", "0.01", "--out", three, "--quiet"])
     if r.returncode == 2:
-        expect("3D time stepping not available yet" in r.stderr and len(r.stderr.strip().splitlines()) == 1,
+        expect("3D time stepping not available yet" in r.stderr and len(ours(r.stderr)) == 1,
                f"3D refusal: {r.stderr!r}")
         expect(not os.path.exists(three), "a refused 3D run wrote its output folder")
     else:
