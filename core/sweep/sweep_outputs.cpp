@@ -58,7 +58,9 @@ CaseRecord record_of_run(const std::string& case_folder, int exit_status, const 
 void write_sweep_outputs(const SweepPlan& plan) {
   const auto rows = collect_rows(plan.o.out_dir, plan.cases, plan.radius);
   write_sweep_csv(plan.o.out_dir + "/sweep.csv", rows);
-  const std::string title = plan.o.scene.name + ": " + std::to_string(plan.cases.size()) + " cases";
+  const Scene& sc = plan.o.scene;
+  const std::string title = sc.name + " " + std::to_string(sc.grid.dim) + "D, " + std::to_string(sc.grid.cells) +
+                            " cells: " + std::to_string(plan.cases.size()) + " cases";
   write_regime_map(plan.o.out_dir + "/regime_map.png", rows, title);
 }
 
