@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The sanitizer step of CI (docs/robustness.md): an AddressSanitizer +
-# UBSan build of drum_tests and drum_kokkos in build-asan/ (RelWithDebInfo
-# at -O1, -DDRUM_SANITIZE=ON), then the readers' fuzz and the scene, cli
-# and io tests in it. Any ASan or UBSan report fails the step.
+# UBSan build in build-asan/ (RelWithDebInfo at -O1, -DDRUM_SANITIZE=ON) of
+# drum_kokkos and drum_robust_tests (the fuzz, scene, cli and io test files
+# of drum_tests in one smaller executable, tests/fuzz/tests.cmake), then
+# those tests (1 and 2 ranks), the bad-input and the full-disk scripts on
+# the sanitized executable. Any ASan or UBSan report fails the step.
 #   tests/sanitize.sh            build + run (after tests/run.sh has set up the machine)
 #   DRUM_ASAN_BUILD_DIR          build folder (default: <repo>/build-asan)
 #   DRUM_FUZZ_ITERATIONS         more fuzz inputs (default: the CI count of each test)
@@ -21,7 +23,7 @@ if [ ! -f "$BUILD/CMakeCache.txt" ]; then
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
     -DDRUM_SANITIZE=ON >"$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log" >&2; exit 1; }
 fi
-cmake --build "$BUILD" -j "$JOBS" --target drum_tests drum_kokkos 2>&1 |
+cmake --build "$BUILD" -j "$JOBS" --target drum_robust_tests drum_kokkos 2>&1 |
   grep -vE '^\[ *[0-9]+%\] (Building|Linking|Built)' || true
 test "${PIPESTATUS[0]}" -eq 0
 built=$(date +%s)
@@ -30,6 +32,6 @@ export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1:abort_on_error=0:strict_stri
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export OMPI_MCA_rmaps_base_oversubscribe=1
 cd "$BUILD"
-ctest --output-on-failure -j "$JOBS" -R '^(fuzz_readers|unit_scene|unit_cli|unit_io|mpi_io_np1|mpi_io_np2|cli_bad_input)$'
+ctest --output-on-failure -j "$JOBS" -R '^(asan_readers|asan_io_np2|cli_bad_input|cli_full_disk)$'
 end=$(date +%s)
 echo "sanitize: build $((built - start)) s, tests $((end - built)) s" >&2
