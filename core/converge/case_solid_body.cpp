@@ -1,6 +1,8 @@
 // converge solid-body: the 2D santos section (R = 0.0975 m, Omega = 1.45
-// rad/s, the santos rolling speed) started at u = Omega x r (face-centre
-// values, viscous::rigid_motion) and stepped for 0.5 s (dt = min(0.01 s,
+// rad/s, the santos rolling speed) started at u = Omega x r (open-part face
+// means, drum_case_util.hpp: face-centre values are not discretely
+// divergence free in the cut cells, so every projection would move them)
+// and stepped for 0.5 s (dt = min(0.01 s,
 // 0.8 h / (Omega R)): 50 steps up to n = 110). Rigid rotation solves the
 // equations exactly whatever the viscosity (D = 0) and, for a uniform
 // density, with p = rho (Omega^2 r^2 / 2 - g y): the deviation
@@ -11,6 +13,8 @@
 //     (eta_max in the rigid bed); with unequal densities rho Omega^2 r is not
 //     a gradient and rigid rotation is not a solution, so that variant
 //     would test nothing exact.
+// Solver tolerances 1e-12: the deviation is left at the solvers' residual
+// (7e-11 m/s with the default 1e-8, too close to the 1e-10 asserted).
 // error_max = max over the steps and the open faces (aperture > 0) of
 // |u - Omega x r| in m/s; error_l1 / error_l2 the area means at the end
 // (drum_case_util.hpp).
@@ -29,14 +33,17 @@ constexpr double kOmega = 1.45, kTime = 0.5;
 }
 
 StepperCaseResult run_solid_body(int n, MPI_Comm comm, bool bed) {
-  const Scene scene = santos_section(n, {{"drum.omega", format_real(kOmega)}, {"drum.fill", "0.5"}});
+  const Scene scene = santos_section(n, {{"drum.omega", format_real(kOmega)},
+                                         {"drum.fill", "0.5"},
+                                         {"solver.poisson_tol", "1e-12"},
+                                         {"solver.viscous_tol", "1e-12"}});
   DrumSetup s = make_drum_setup(scene, comm);
   if (!bed) fill_with_air(s);
   rheology::MixtureParams mix = mixture_params(scene);
   if (bed) mix.g1.rho_p = mix.g2.rho_p = mix.rho_air / mix.phi;  // rho_gp = rho_air
-  const viscous::ViscousDomain dom = viscous::drum_domain(s.shape.radius, kOmega, s.shape.cx, s.shape.cy);
-  FaceField rigid(s.local(), "solid_body::rigid");
-  viscous::rigid_motion(s.local(), dom, rigid);
+  const double om = kOmega;
+  const FaceField rigid = open_face_means(
+      s, [om](double x, double y, int f) { return f == 0 ? -om * y : om * x; }, "solid_body::rigid");
   for (int f = 0; f < s.local().dim; ++f) Kokkos::deep_copy(s.state.u[f], rigid[f]);
   const Real m0 = state_figures(s).granular_volume;
   Stepper st(s, stepper_options(scene), mix, kOmega);

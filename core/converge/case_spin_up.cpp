@@ -14,8 +14,9 @@
 // its error is O(h^2); at dt_factor 1/4 that O(h^2) time error still
 // dominated the coarse rungs and made a first-order wall error look second
 // order (docs/stepper.md, Verification ladders), hence the small factor.
-// Norms (drum_case_util.hpp) over the faces with centres strictly inside the
-// drum (the viscous unknowns), area means in m/s; wall_s counts the steps.
+// Norms (drum_case_util.hpp) over the open faces (aperture > 0) against the
+// mean of the exact velocity over the open part of each face (the meaning of
+// a cut face's value in the stepper), area means in m/s; wall_s counts the steps.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -30,26 +31,6 @@ namespace drum::converge {
 namespace {
 
 constexpr double kOmega = 0.1, kRe = 1e-3, kRho = 1000, kTimeFraction = 0.1;
-
-// The exact face velocities at time t on every stored face inside the drum
-// (0 elsewhere; the norms never read them). Host work: std::cyl_bessel_j.
-FaceField exact_faces(const DrumSetup& s, const spin_up::SpinUpSolution& ex, double t) {
-  const Grid& g = s.local();
-  FaceField ref(g, "spin_up::exact");
-  const double R2 = s.shape.radius * s.shape.radius;
-  for (int f = 0; f < g.dim; ++f) {
-    auto ref_h = Kokkos::create_mirror_view(ref[f]);
-    for (int j = 0; j < g.face_extent(f, 1); ++j)
-      for (int i = 0; i < g.face_extent(f, 0); ++i) {
-        const double x = (f == 0 ? g.face_coord(0, i) : g.cell_centre(0, i)) - s.shape.cx;
-        const double y = (f == 1 ? g.face_coord(1, j) : g.cell_centre(1, j)) - s.shape.cy;
-        const bool inside = x * x + y * y < R2;
-        ref_h(i, j, 0) = inside ? (f == 0 ? ex.u_x(x, y, t) : ex.u_y(x, y, t)) : 0.0;
-      }
-    Kokkos::deep_copy(ref[f], ref_h);
-  }
-  return ref;
-}
 
 }  // namespace
 
@@ -84,8 +65,11 @@ StepperCaseResult run_spin_up(int n, MPI_Comm comm, double dt_factor) {
   r.steps = steps;
   r.t = s.state.t;
   const spin_up::SpinUpSolution ex(R, kOmega, nu, 200);
-  const FaceField ref = exact_faces(s, ex, r.t);
-  const FaceNorms e = face_error(s, s.state.u, ref, FaceSet::inside);
+  const double t = r.t;
+  const FaceField ref = open_face_means(
+      s, [&ex, t](double x, double y, int f) { return f == 0 ? ex.u_x(x, y, t) : ex.u_y(x, y, t); },
+      "spin_up::exact");
+  const FaceNorms e = face_error(s, s.state.u, ref, FaceSet::open);
   const FaceNorms core = face_error(s, s.state.u, ref, FaceSet::core);
   r.core_l1 = core.l1;
   r.core_max = core.max;
@@ -105,7 +89,7 @@ ConvergeCase make_spin_up_case() {
   ConvergeCase c;
   c.name = "spin-up";
   c.description = "impulsively started drum full of one Newtonian fluid (Re 1e-3) against the Fourier-Bessel series "
-                  "at t = 0.1 R^2/nu, dt = h^2/(16 nu); |u - u_exact| in m/s over the faces inside the drum";
+                  "at t = 0.1 R^2/nu, dt = h^2/(16 nu); |u - u_exact| in m/s on open faces (open-part means)";
   c.default_cells = {16, 32, 64};  // 128: 6554 steps, ~15 min on one core
   c.run = [](int n, MPI_Comm comm) { return converge::run_spin_up(n, comm).row; };
   return c;

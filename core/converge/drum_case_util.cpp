@@ -104,6 +104,35 @@ FaceNorms face_error(const DrumSetup& s, const FaceField& u, const FaceField& re
   return out;
 }
 
+FaceField open_face_means(const DrumSetup& s, const std::function<double(double, double, int)>& v,
+                          const std::string& label) {
+  const Grid& g = s.local();
+  const double R = s.shape.radius, h = g.h;
+  const double gx[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  FaceField out(g, label);
+  for (int f = 0; f < g.dim; ++f) {
+    auto out_h = Kokkos::create_mirror_view(out[f]);
+    for (int j = 0; j < g.face_extent(f, 1); ++j)
+      for (int i = 0; i < g.face_extent(f, 0); ++i) {
+        // Fixed coordinate c of the face and its extent [t0, t0 + h] along the other axis.
+        const double c = f == 0 ? g.face_coord(0, i) - s.shape.cx : g.face_coord(1, j) - s.shape.cy;
+        const double t0 = f == 0 ? g.face_coord(1, j) - s.shape.cy : g.face_coord(0, i) - s.shape.cx;
+        const double half = std::fabs(c) < R ? std::sqrt(R * R - c * c) : 0.0;
+        double lo = std::max(t0, -half), hi = std::min(t0 + h, half);
+        if (!(hi > lo)) lo = hi = t0 + 0.5 * h;  // closed face: the centre
+        double m = 0;
+        for (int q = 0; q < 4; ++q) {
+          const double t = 0.5 * (lo + hi) + 0.5 * (hi - lo) * gx[q];
+          m += 0.5 * gw[q] * (f == 0 ? v(c, t, f) : v(t, c, f));
+        }
+        out_h(i, j, 0) = m;
+      }
+    Kokkos::deep_copy(out[f], out_h);
+  }
+  return out;
+}
+
 void fill_with_air(DrumSetup& s) {
   Kokkos::deep_copy(s.state.alpha, Real(0));
   if (s.state.c.size() > 0) Kokkos::deep_copy(s.state.c, Real(0));

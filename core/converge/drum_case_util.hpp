@@ -12,6 +12,7 @@
 // r < R - 3h: away from the wall stencils, to tell wall errors from the rest).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,14 @@ Scene santos_section(int n, const std::vector<SceneOverride>& overrides);
 // Global norms of u - ref on the faces of set; ref may be an empty
 // FaceField (components unallocated) for ref = 0.
 FaceNorms face_error(const DrumSetup& s, const FaceField& u, const FaceField& ref, FaceSet set);
+
+// Face values as the mean of a velocity component over the OPEN part of
+// each face (the segment inside the disc; 4-point Gauss-Legendre, exact for
+// cubics), the meaning the stepper gives a cut face's value (its flux over
+// a_f h); the whole face where uncut, the centre where closed. v(x, y, f):
+// component f at (x, y) relative to the axis. Host work, then copied.
+FaceField open_face_means(const DrumSetup& s, const std::function<double(double, double, int)>& v,
+                          const std::string& label);
 
 // One fluid: alpha = 0 on every stored cell (the "air" carries the fluid).
 void fill_with_air(DrumSetup& s);

@@ -29,7 +29,7 @@ TEST_CASE("converge spin-up: registered, dt ~ h^2, second order at 16 -> 32", "[
   REQUIRE(find_converge_case("spin-up") != nullptr);
   const StepperCaseResult a = converge::run_spin_up(16, MPI_COMM_WORLD);
   const StepperCaseResult b = converge::run_spin_up(32, MPI_COMM_WORLD);
-  // t_end = 0.1 R^2/nu reached exactly; dt = t_end/steps <= h^2/(4 nu) and
+  // t_end = 0.1 R^2/nu reached exactly; dt = t_end/steps <= h^2/(16 nu) and
   // steps = ceil(...): 4x the steps per halving of h.
   const double t_end = 0.1 * 1e-3 / 0.1;  // 0.1 R^2/nu with nu = Omega R^2 / Re, Re = 1e-3
   CHECK(a.t == Approx(t_end).epsilon(1e-12));
@@ -46,16 +46,15 @@ TEST_CASE("converge spin-up: registered, dt ~ h^2, second order at 16 -> 32", "[
   CHECK(b.row.error_l1 < a.row.error_l1);
   CHECK(b.row.error_l2 < a.row.error_l2);
   CHECK(b.core_l1 < a.core_l1);
-  // Issue 5 asks second order in space. Observed with dt = h^2/(16 nu) (tree
-  // of 2026-12-13): L1 2.28e-5 -> 1.17e-5 (order 0.97), L2 order 0.48, max
-  // 1.50e-4 -> 1.29e-4 at the wall, insensitive to dt; away from the wall
-  // (r < R - 3h) L1 5.7e-6 -> 2.1e-6 (order 1.4). The wall error is first
-  // order today, so this asserts what is observed (order > 0.8, 20 % margin
-  // on the sizes), not 2: raise both when the cut-cell wall is second order.
-  CHECK(o1 > 0.8);
-  CHECK(std::log(a.core_l1 / b.core_l1) / std::log(2.0) > 1.0);
-  CHECK(b.row.error_l1 < 1.4e-5);
-  CHECK(b.row.error_max < 0.02 * kOmegaR_spin);
+  // Second order in space (issue 5). Measured with dt = h^2/(16 nu) against
+  // open-part face means: L1 3.52e-5 -> 9.06e-6 (order 1.96), L2 order 1.40,
+  // max 1.05e-4 -> 6.73e-5 (order 0.64: the cut-cell wall faces, order 1.15
+  // from 32 to 64). Bounds: the observed orders less ~0.15, sizes +20 %.
+  CHECK(o1 > 1.8);
+  CHECK(o2 > 1.2);
+  CHECK(b.row.error_l1 < 1.1e-5);
+  CHECK(b.row.error_max < 8e-5);
+  CHECK(b.row.error_max < kOmegaR_spin);  // sanity: below the wall speed
 }
 
 TEST_CASE("converge solid-body: one fluid in rigid rotation stays rigid (round-off)", "[solid-body][verification]") {
@@ -105,8 +104,7 @@ TEST_CASE("converge spin-up and rest: the same errors on 1 and N ranks", "[spin-
   CHECK(rw.row.error_max < 1e-10);
 }
 
-// The default ladder; observed L1 orders 0.97 and 2.02 (first-order wall
-// error, see the verification test): asserted > 0.8 until the wall is fixed.
+// The default ladder; observed L1 orders 1.96 and 2.01.
 TEST_CASE("converge spin-up ladder 16, 32, 64: observed order", "[spin-up][validation]") {
   const ConvergeCase* c = find_converge_case("spin-up");
   REQUIRE(c != nullptr);
@@ -116,7 +114,7 @@ TEST_CASE("converge spin-up ladder 16, 32, 64: observed order", "[spin-up][valid
   for (size_t k = 1; k < rows.size(); ++k) {
     const double o1 = order(rows[k - 1], rows[k], &ConvergeRow::error_l1);
     INFO("n " << rows[k].n << " L1 " << rows[k].error_l1 << " order " << o1 << " max " << rows[k].error_max);
-    CHECK(o1 > 0.8);
+    CHECK(o1 > 1.8);
   }
   CHECK(rows.back().error_max < rows.front().error_max);
 }
