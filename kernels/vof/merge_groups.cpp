@@ -7,9 +7,15 @@
 
 namespace drum::vof {
 
+// Groups lie within one z layer: the drum's cut cells come from its circular
+// cross-section alone (the end wall is a grid plane), so every layer has the
+// same masters. A search across layers would tie between a cell and its
+// z neighbours (equal kappa) and could pick the mirror ghost layer below the
+// symmetry plane as a master, which no interior cell sums: grains were lost
+// (1e-3 of the bed per step in 3D before this).
 View3<int> build_merge_groups(const Grid& g, const ScalarField& kappa, Real kappa_merge) {
   View3<int> owner("vof::owner", g.extent(0), g.extent(1), g.extent(2));
-  const int nx = g.extent(0), ny = g.extent(1), nz = g.extent(2), rz = g.dim == 3 ? 1 : 0;
+  const int nx = g.extent(0), ny = g.extent(1), nz = g.extent(2), rz = 0;
   const Real km = kappa_merge;
   par_for("vof::merge_slaves", g.all_cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
     const Real kc = kappa(i, j, k);

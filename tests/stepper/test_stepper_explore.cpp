@@ -31,8 +31,10 @@ TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
   Stepper st(s, scene);
   const Grid& g = s.local();
   StepStats::Phases tot;
+  const Real vol0 = st.granular_volume();
   for (int it = 0; it < steps; ++it) {
     const StepStats ss = st.step();
+    std::printf("volume drift %.3e\n", (st.granular_volume() - vol0) / vol0);
     tot.vof += ss.seconds.vof; tot.rheology += ss.seconds.rheology; tot.momentum += ss.seconds.momentum;
     tot.viscous += ss.seconds.viscous; tot.pressure += ss.seconds.pressure;
     auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), st.density());
@@ -73,4 +75,18 @@ TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
   }
   std::printf("seconds: vof %.3f rheology %.3f momentum %.3f viscous %.3f pressure %.3f\n", tot.vof, tot.rheology,
               tot.momentum, tot.viscous, tot.pressure);
+}
+
+TEST_CASE("stepper explore: 3D VoF with u = 0", "[.stepper-explore3]") {
+  const std::vector<SceneOverride> o = {{"grid.dim", "3"}, {"grid.cells", "24"}, {"drum.omega", "1.45"},
+                                        {"drum.fill", "0.314"}, {"time.end", "10"}};
+  const Scene scene = load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR));
+  DrumSetup s = make_drum_setup(scene, MPI_COMM_SELF);
+  vof::VofAdvector v(*s.dec, s.geom.kappa, s.geom.aperture);
+  const Real v0 = v.granular_volume(s.state.alpha);
+  v.fill_ghosts(s.state.alpha);
+  const Real v1 = v.granular_volume(s.state.alpha);
+  v.advect(s.state.alpha, s.state.c, s.state.u, 0.01);
+  const Real v2 = v.granular_volume(s.state.alpha);
+  std::printf("3D vof: after fill_ghosts %.3e, after advect(u=0) %.3e, merged %ld\n", (v1 - v0) / v0, (v2 - v0) / v0, v.merged_cells());
 }
