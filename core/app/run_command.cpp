@@ -2,7 +2,7 @@
 // folder. Everything that can be refused is checked before the folder is
 // created (bad input writes nothing): the grid and its decomposition, the
 // checkpoint of --restart (another scene or a damaged file: status 2), and
-// the Stepper itself (3D time stepping is not available yet: status 2).
+// the Stepper itself.
 // Then the time loop (core/run/run_loop.hpp, docs/run.md) writes the outputs.
 #include <cstdio>
 #include <stdexcept>
@@ -50,8 +50,6 @@ std::unique_ptr<Stepper> make_stepper(DrumSetup& s, const Scene& scene) {
   try {
     return std::make_unique<Stepper>(s, scene);
   } catch (const std::invalid_argument& e) {
-    if (s.global.dim == 3)
-      throw InputError("grid.dim = 3: 3D time stepping not available yet (2D cross-sections run: --dim 2)");
     throw InputError(std::string("scene ") + scene.name + ": " + e.what());
   }
 }

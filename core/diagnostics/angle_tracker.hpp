@@ -55,6 +55,8 @@ class AngleTracker {
 
   const TrackerOptions& options() const { return o_; }
   size_t size() const { return t_.size(); }
+  const std::vector<Real>& times() const { return t_; }
+  const std::vector<Real>& angles() const { return angle_; }
 
  private:
   size_t window_begin() const;

@@ -44,9 +44,8 @@ void add_figures(io::Json& summary, const DrumFigures& f, const AngleTracker& tr
 }
 
 std::vector<std::string> timeseries_columns(int dim) {
-  std::vector<std::string> c = {"angle_deg",        "kinetic_energy",       "flowing_layer_depth",
-                                "s_shape",          "surface_velocity_max", "airborne_fraction",
-                                "wall_coverage"};
+  std::vector<std::string> c = {"angle_deg", "flowing_layer_depth", "s_shape", "surface_velocity_max",
+                                "airborne_fraction", "wall_coverage"};
   if (dim == 3) {
     c.push_back("angle_endwall_deg");
     c.push_back("endwall_velocity_ratio");
@@ -55,8 +54,8 @@ std::vector<std::string> timeseries_columns(int dim) {
 }
 
 std::vector<double> timeseries_values(const DrumFigures& f, int dim) {
-  std::vector<double> v = {f.angle_deg, f.kinetic_energy, f.flowing_layer_depth, f.s_shape,
-                           f.surface_velocity_max, f.airborne_fraction, f.wall_coverage};
+  std::vector<double> v = {f.angle_deg, f.flowing_layer_depth, f.s_shape, f.surface_velocity_max,
+                           f.airborne_fraction, f.wall_coverage};
   if (dim == 3) {
     v.push_back(f.angle_endwall_deg);
     v.push_back(f.endwall_velocity_ratio);

@@ -26,7 +26,7 @@ void add_figures(io::Json& summary, const DrumFigures& latest, const AngleTracke
                  const RegimeVerdict& verdict, int dim);
 
 // timeseries.csv columns contributed by the diagnostics (the run adds t, dt,
-// granular_mass, mass_drift ...), and one row of their values.
+// kinetic_energy, granular_mass, mass_drift ...), and one row of their values.
 std::vector<std::string> timeseries_columns(int dim);
 std::vector<double> timeseries_values(const DrumFigures& f, int dim);
 

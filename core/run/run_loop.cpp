@@ -8,7 +8,9 @@
 #include <exception>
 #include <utility>
 
+#include "core/diagnostics/diagnostics_output.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/line_plot.hpp"
 #include "core/io/json_writer.hpp"
 #include "core/run/flow_figures.hpp"
 #include "core/run/instability.hpp"
@@ -25,6 +27,13 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
+// Steady-state window: half a revolution (a drum at rest: 1 s).
+TrackerOptions tracker_options(const Scene& scene) {
+  TrackerOptions t;
+  t.steady_window = scene.drum.omega != 0 ? kTwoPi / 2 / std::fabs(scene.drum.omega) : 1.0;
+  return t;
+}
+
 class RunLoop {
  public:
   RunLoop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunStart& start, std::string scene_text);
@@ -38,6 +47,8 @@ class RunLoop {
   void write_checkpoint();
   void write_summary(const std::string& status, const std::string& regime);
   void write_pictures();
+  void write_drum_outputs(io::Json& summary, bool failed);
+  void write_angle_plot() const;
   void timeseries_row(double dt, Real max_u);
   bool at_end() const { return !(s_.state.t < end_ - 1e-12 * end_); }
   double wall_time() const { return stats_.wall_time_before + (MPI_Wtime() - wall0_); }
@@ -54,6 +65,10 @@ class RunLoop {
   double mass0_ = 0;
   int picture_index_ = 0;
   FlowFigureMeter meter_;
+  DrumDiagnostics diag_;
+  AngleTracker tracker_;
+  DrumFigures drum_;
+  bool have_drum_ = false;
   InstabilityLimits limits_;
   RunFiles files_;
   OutputClock ts_clock_, snap_clock_, pic_clock_, ckpt_clock_;
@@ -64,7 +79,8 @@ RunLoop::RunLoop(const RunOptions& o, DrumSetup& s, Stepper& stepper, const RunS
                  std::string scene_text)
     : o_(o), scene_(o.scene), scene_text_(std::move(scene_text)), s_(s), stepper_(stepper), root_(s.dec->rank() == 0), end_(o.scene.time.end),
       wall0_(MPI_Wtime()), stats_(RunStats::from_metadata(start.metadata)), fig_(state_figures(s)),
-      meter_(s, mixture_params(o.scene)), limits_(instability_limits(o.scene)),
+      meter_(s, mixture_params(o.scene)), diag_(s, o.scene), tracker_(tracker_options(o.scene)),
+      limits_(instability_limits(o.scene)),
       files_(o.out_dir, s, start.restart, s.state.t, s.state.step,
              int(metadata_number(start.metadata, "run.snapshot_index", 0))),
       ts_clock_(std::min(o.scene.output.snapshot_interval, o.scene.output.picture_interval) / 10, s.state.t),
@@ -101,6 +117,10 @@ void RunLoop::timeseries_row(double dt, Real max_u) {
   p.alpha_min = fig_.alpha_min;
   p.alpha_max = fig_.alpha_max;
   p.max_u = max_u;
+  drum_ = diag_.compute(s_.state, s_.state.t);
+  have_drum_ = true;
+  tracker_.add(s_.state.t, drum_.angle_deg, ff.kinetic_energy);
+  p.drum = timeseries_values(drum_, s_.global.dim);
   files_.timeseries_row(p);
 }
 
@@ -136,8 +156,41 @@ void RunLoop::write_summary(const std::string& status, const std::string& regime
   tally.status = status;
   tally.stats = stats_;
   tally.steps_csv = "steps.csv";
-  const io::Json j = make_run_summary(scene_, s_, tally, fig_, start_fig_);
+  io::Json j = make_run_summary(scene_, s_, tally, fig_, start_fig_);
+  if (have_drum_) write_drum_outputs(j, status.rfind("failed", 0) == 0);
   root_io(*s_.dec, [&] { io::write_json(o_.out_dir + "/summary.json", j); });
+}
+
+// The regime and the drum figures (core/diagnostics) of the latest
+// time-series row, profiles.csv and angle.png. A failed run keeps regime
+// "unknown" and gives the classifier's verdict as regime_before_failure.
+void RunLoop::write_drum_outputs(io::Json& j, bool failed) {
+  const RegimeVerdict v = classify_run(drum_, tracker_, scene_.froude());
+  add_figures(j, drum_, tracker_, v, s_.global.dim);
+  if (failed) {
+    j.set("regime_before_failure", j["regime"]);
+    j.set("regime", io::Json("unknown"));
+  }
+  root_io(*s_.dec, [&] {
+    write_profiles_csv(o_.out_dir + "/profiles.csv", drum_);
+    if (scene_.output.pictures) write_angle_plot();
+  });
+}
+
+void RunLoop::write_angle_plot() const {
+  io::LinePlot plot;
+  plot.title = fmt::format("{}: dynamic angle of repose", scene_.name);
+  plot.x_label = "t [s]";
+  plot.y_label = "angle [deg]";
+  io::Series sr;
+  sr.name = "alpha = 1/2 surface, middle half of the chord";
+  for (size_t n = 0; n < tracker_.times().size(); ++n) {
+    sr.x.push_back(tracker_.times()[n]);
+    sr.y.push_back(tracker_.angles()[n]);
+  }
+  sr.marker = io::Marker::None;
+  plot.series.push_back(sr);
+  io::write_line_plot_png(o_.out_dir + "/angle.png", plot);
 }
 
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/diagnostics/diagnostics_output.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace drum {
@@ -13,12 +14,16 @@ void OutputClock::advance(double t) {
   next_ = (std::floor(t / interval_ + 1e-9) + 1) * interval_;
 }
 
-std::vector<std::string> timeseries_columns() {
-  return {"t", "dt", "kinetic_energy", "granular_mass", "mass_drift", "alpha_min", "alpha_max", "max_u"};
+std::vector<std::string> timeseries_columns(const std::vector<std::string>& drum_columns) {
+  std::vector<std::string> c = {"t", "dt", "kinetic_energy", "granular_mass", "mass_drift", "alpha_min", "alpha_max", "max_u"};
+  c.insert(c.end(), drum_columns.begin(), drum_columns.end());
+  return c;
 }
 
 std::vector<double> timeseries_values(const TimeseriesPoint& p) {
-  return {p.t, p.dt, p.kinetic_energy, p.granular_mass, p.mass_drift, p.alpha_min, p.alpha_max, p.max_u};
+  std::vector<double> v = {p.t, p.dt, p.kinetic_energy, p.granular_mass, p.mass_drift, p.alpha_min, p.alpha_max, p.max_u};
+  v.insert(v.end(), p.drum.begin(), p.drum.end());
+  return v;
 }
 
 std::vector<std::string> steps_columns() {
@@ -48,7 +53,8 @@ RunFiles::RunFiles(const std::string& out_dir, const DrumSetup& s, bool resume, 
                    int snapshot_index)
     : dir_(out_dir), dec_(s.dec.get()), snapshots_(out_dir, *s.dec, snapshot_index) {
   root_io(*dec_, [&] {
-    timeseries_ = std::make_unique<io::TimeSeriesWriter>(dir_ + "/timeseries.csv", timeseries_columns());
+    timeseries_ = std::make_unique<io::TimeSeriesWriter>(dir_ + "/timeseries.csv",
+                                                           timeseries_columns(timeseries_columns(s.global.dim)));
     steps_ = std::make_unique<io::TimeSeriesWriter>(dir_ + "/steps.csv", steps_columns());
     if (resume) {
       timeseries_->resume(t);

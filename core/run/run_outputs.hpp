@@ -3,7 +3,8 @@
 //
 //   timeseries.csv  a row every timeseries interval (snapshot_interval / 10,
 //                   at most every step) and at the end; columns from
-//                   timeseries_columns() (t first: restart trims by t)
+//                   timeseries_columns() (t first: restart trims by t), then the
+//                   diagnostics' columns (core/diagnostics)
 //   steps.csv       a row every step: step, t, dt and the solver statistics
 //   fields/         HDF5 snapshot every output.snapshot_interval and at the end
 //   section_*.png   every output.picture_interval and at the end
@@ -44,8 +45,9 @@ class OutputClock {
 struct TimeseriesPoint {
   double t = 0, dt = 0, kinetic_energy = 0, granular_mass = 0, mass_drift = 0;
   double alpha_min = 0, alpha_max = 0, max_u = 0;
+  std::vector<double> drum;  // the diagnostics' columns (core/diagnostics timeseries_values)
 };
-std::vector<std::string> timeseries_columns();
+std::vector<std::string> timeseries_columns(const std::vector<std::string>& drum_columns);
 std::vector<double> timeseries_values(const TimeseriesPoint& p);
 std::vector<std::string> steps_columns();
 

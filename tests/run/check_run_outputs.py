@@ -16,8 +16,8 @@ bed yellow below the fill line at t = 0); 1 and 2 ranks agree. Then the
 restart: from the finished run to a later --time into a new folder (it
 steps on from the checkpoint: steps.csv starts at the next step, the state
 moves on), at its end time (no step: the same checkpoint bit for bit), and
-from another scene (status 2, one line, nothing written). 3D: status 2 and
-one line until 3D time stepping lands, else its outputs.
+from another scene (status 2, one line, nothing written). 3D: a short
+bi-disperse half-drum run completes with its outputs.
 """
 import csv
 import json
@@ -101,8 +101,13 @@ def png_size_and_pixel(path, x, y):
 def check_run(out, ranks, end=0.3):
     s = json.load(open(os.path.join(out, "summary.json")))
     expect(s["status"] == "completed", f"{out}: status {s['status']}")
-    expect(s["regime"] in ("unknown", "slumping", "rolling", "cascading", "cataracting", "centrifuging"),
+    expect(s["regime"] in ("slumping", "rolling", "cascading", "cataracting", "centrifuging"),
            f"{out}: regime {s['regime']}")
+    for key in ("angle_deg", "angle_std_deg", "s_shape", "flowing_layer_depth", "surface_velocity_max",
+                "regime_evidence"):
+        expect(key in s, f"{out}: summary.json lacks {key}")
+    expect(os.path.exists(os.path.join(out, "angle.png")), f"{out}: no angle.png")
+    expect(os.path.getsize(os.path.join(out, "profiles.csv")) > 0, f"{out}: empty profiles.csv")
     expect(s["ranks"] == ranks and s["dim"] == 2, f"{out}: ranks/dim {s['ranks']}/{s['dim']}")
     hs, steps = table(os.path.join(out, "steps.csv"))
     col = {n: i for i, n in enumerate(hs)}
@@ -221,15 +226,14 @@ with tempfile.TemporaryDirectory() as tmp:
 
     three = os.path.join(tmp, "three")
     r = run(["--scene", "mix-density-3d", "--cells", "24", "--time", "0.01", "--out", three, "--quiet"])
-    if r.returncode == 2:
-        expect("3D time stepping not available yet" in r.stderr and len(ours(r.stderr)) == 1,
-               f"3D refusal: {r.stderr!r}")
-        expect(not os.path.exists(three), "a refused 3D run wrote its output folder")
-    else:
-        expect(r.returncode == 0, f"3D run status {r.returncode}: {r.stderr}")
-        s3 = json.load(open(os.path.join(three, "summary.json")))
-        expect(s3["dim"] == 3 and s3["status"] == "completed", f"3D summary {s3['dim']} {s3['status']}")
-        expect(len([p for p in os.listdir(three) if p.startswith("section_species")]) >= 2, "3D species pictures")
+    expect(r.returncode == 0, f"3D run status {r.returncode}: {r.stderr}")
+    s3 = json.load(open(os.path.join(three, "summary.json")))
+    expect(s3["dim"] == 3 and s3["status"] == "completed", f"3D summary {s3['dim']} {s3['status']}")
+    expect(abs(s3["mass_drift"]) < 1e-10, f"3D mass drift {s3['mass_drift']}")
+    expect(s3["regime"] in ("slumping", "rolling", "cascading", "cataracting", "centrifuging"),
+           f"3D regime {s3['regime']}")
+    expect(len([p for p in os.listdir(three) if p.startswith("section_species")]) >= 2, "3D species pictures")
+    expect(os.path.exists(os.path.join(three, "profiles.csv")), "3D profiles.csv")
 
 print(f"{0 if failures else 1} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)
