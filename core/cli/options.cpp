@@ -17,6 +17,14 @@
 namespace drum {
 
 namespace {
+// An empty --out would otherwise read as "not given" and run into out/<scene>.
+CLI::Validator non_empty_dir() {
+  return CLI::Validator([](std::string& v) { return v.empty() ? std::string("must name a folder, got an empty string") : std::string(); },
+                        "DIR");
+}
+}  // namespace
+
+namespace {
 
 const char* const kSubcommands[] = {"run", "sweep", "converge", "scenes"};
 
@@ -38,7 +46,7 @@ void add_run_options(CLI::App& app, RawArgs& r) {
   app.add_option("--cells", r.cells, "cells across the drum diameter, = grid.cells")->type_name("N");
   app.add_option("--time", r.time, "simulated time, = time.end [s]")->type_name("T");
   app.add_option("--revs", r.revs, "drum revolutions to simulate, = time.revs")->type_name("N");
-  app.add_option("--out", r.out, "output folder (default: out/<scene>)")->type_name("DIR");
+  app.add_option("--out", r.out, "output folder (default: out/<scene>)")->type_name("DIR")->check(non_empty_dir());
   app.add_option("--set", r.sets, "override a scene key, e.g. --set material.mu_s=0.4")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
@@ -65,7 +73,7 @@ void add_subcommands(CLI::App& app, RawArgs& r) {
   CLI::App* conv = app.add_subcommand("converge", "run a verification case at a ladder of resolutions");
   conv->add_option("case", r.conv_case, "the case (poisson-mms, spin-up, ...)")->type_name("CASE")->required();
   conv->add_option("--cells", r.conv_cells, "the ladder of resolutions")->type_name("N1,N2,...");
-  conv->add_option("--out", r.conv_out, "output folder")->type_name("DIR")->required();
+  conv->add_option("--out", r.conv_out, "output folder")->type_name("DIR")->required()->check(non_empty_dir());
   conv->add_flag("--quiet", r.conv_quiet, "no progress output");
   app.add_subcommand("scenes", "list the built-in scenes, one line each");
 }

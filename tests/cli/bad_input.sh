@@ -267,6 +267,8 @@ bad "/proc/drum_out" --out /proc/drum_out/run
 bad "/sys/drum_out" --out /sys/drum_out
 bad "/dev/null" --out /dev/null/run
 bad "/dev/full" --out /dev/full
+bad "--out: must name a folder" --out ""
+bad "--out: must name a folder" converge poisson-mms --out ""
 
 # ---- sweep
 bad "1,,2" sweep --omega 1,,2 --fill 0.3 --out @OUT@
