@@ -47,7 +47,7 @@ class RunLoop {
   void write_checkpoint();
   void write_summary(const std::string& status, const std::string& regime);
   void write_pictures();
-  void write_drum_outputs(io::Json& summary, bool failed);
+  void write_drum_outputs(io::Json& summary, bool completed);
   void write_angle_plot() const;
   void timeseries_row(double dt, Real max_u);
   bool at_end() const { return !(s_.state.t < end_ - 1e-12 * end_); }
@@ -157,18 +157,19 @@ void RunLoop::write_summary(const std::string& status, const std::string& regime
   tally.stats = stats_;
   tally.steps_csv = "steps.csv";
   io::Json j = make_run_summary(scene_, s_, tally, fig_, start_fig_);
-  if (have_drum_) write_drum_outputs(j, status.rfind("failed", 0) == 0);
+  if (have_drum_) write_drum_outputs(j, status == "completed");
   root_io(*s_.dec, [&] { io::write_json(o_.out_dir + "/summary.json", j); });
 }
 
 // The regime and the drum figures (core/diagnostics) of the latest
-// time-series row, profiles.csv and angle.png. A failed run keeps regime
-// "unknown" and gives the classifier's verdict as regime_before_failure.
-void RunLoop::write_drum_outputs(io::Json& j, bool failed) {
+// time-series row, profiles.csv and angle.png. Only a completed run has a
+// regime; a running, interrupted or failed one says "unknown" and gives the
+// classifier's verdict so far as regime_so_far.
+void RunLoop::write_drum_outputs(io::Json& j, bool completed) {
   const RegimeVerdict v = classify_run(drum_, tracker_, scene_.froude());
   add_figures(j, drum_, tracker_, v, s_.global.dim);
-  if (failed) {
-    j.set("regime_before_failure", j["regime"]);
+  if (!completed) {
+    j.set("regime_so_far", j["regime"]);
     j.set("regime", io::Json("unknown"));
   }
   root_io(*s_.dec, [&] {
