@@ -18,6 +18,7 @@ StepperOptions stepper_options(const Scene& scene) {
   o.poisson_tol = scene.solver.poisson_tol;
   o.viscous_tol = scene.solver.viscous_tol;
   o.start_rotating = scene.init.motion == "solid-body";
+  o.picard = scene.solver.picard;
   return o;
 }
 
@@ -70,6 +71,7 @@ Stepper::Stepper(DrumSetup& s, const StepperOptions& opt, const rheology::Mixtur
     w_tilde_ = FaceField(g, "stepper::w_tilde");
     w_tmp_ = FaceField(g, "stepper::w_tmp");
   }
+  if (opt.picard > 0) w_prev_ = FaceField(g, "stepper::w_prev");
   momentum::rigid_rotation(g, s.geom.metric, omega, urig_);
   momentum::body_potential(g, s.geom.metric, omega, opt.gravity, phi_);
 }
@@ -122,6 +124,32 @@ void Stepper::transport(Real dt, Real cfl) {
   }
   if (src[0].data() != w_tilde_[0].data())
     for (int f = 0; f < g.dim; ++f) Kokkos::deep_copy(w_tilde_[f], src[f]);
+}
+
+// The implicit viscous solve; each Picard pass recomputes eta from |gd|(w*)
+// (with p^n, as the first pass) and solves again from w*. out.viscous_iterations
+// collects the cycles of the earlier passes; the last pass's stats are returned.
+viscous::SolveStats Stepper::predictor(Real dt, StepStats& out) {
+  const Grid& g = s_.local();
+  State& st = s_.state;
+  viscous::SolveStats vs = visc_.solve(w_, rhs_, dt, opt_.viscous_tol, opt_.viscous_max_cycles);
+  for (int k = 0; k < opt_.picard; ++k) {
+    out.viscous_iterations += vs.iterations;
+    for (int f = 0; f < g.dim; ++f) Kokkos::deep_copy(w_prev_[f], w_[f]);
+    rheology::strain_rate(g, w_, gd_);
+    rheology::compute_viscosity(g, mix_, st.alpha, st.c, gd_, st.p, eta_);
+    visc_.update(rho_f_, eta_);
+    vs = visc_.solve(w_, rhs_, dt, opt_.viscous_tol, opt_.viscous_max_cycles);
+    for (int f = 0; f < g.dim; ++f) {
+      const ScalarField a = w_prev_[f], b = w_[f];
+      par_for("stepper::picard_change", g.faces(f), KOKKOS_LAMBDA(int i, int j, int kk) { a(i, j, kk) = b(i, j, kk) - a(i, j, kk); });
+    }
+    const Real dw = s_.dec->max(momentum::max_abs(g, w_prev_, s_.geom.aperture));
+    const Real wm = s_.dec->max(momentum::max_abs(g, w_, s_.geom.aperture));
+    out.picard = k + 1;
+    out.picard_change = wm > 0 ? dw / wm : dw;
+  }
+  return vs;
 }
 
 momentum::PredictorInputs Stepper::predictor_inputs() const {
@@ -254,7 +282,7 @@ StepStats Stepper::step() {
   }
   momentum::momentum_rhs(g, in, out.dt, rhs_);
   lap(out.seconds.momentum);
-  const viscous::SolveStats vs = visc_.solve(w_, rhs_, out.dt, opt_.viscous_tol, opt_.viscous_max_cycles);
+  const viscous::SolveStats vs = predictor(out.dt, out);
   for (int f = 0; f < g.dim; ++f) {
     const ScalarField u = st.u[f], U = urig_[f], w = w_[f];
     par_for("stepper::join_velocity", g.all_faces(f), KOKKOS_LAMBDA(int i, int j, int k) {
@@ -262,7 +290,7 @@ StepStats Stepper::step() {
     });
   }
   lap(out.seconds.viscous);
-  out.viscous_iterations = vs.iterations;
+  out.viscous_iterations += vs.iterations;
   out.viscous_residual = vs.final_residual;
   const pressure::SolveStats ps = project(out.dt);
   lap(out.seconds.pressure);

@@ -39,6 +39,8 @@ struct StepStats {
   Real viscous_residual = 0;
   Real max_u = 0;     // max |u_f| over the faces after the step (global)
   long nonfinite = 0;  // NaN/inf values of u and p after the step (global)
+  int picard = 0;          // extra viscous solves with eta from the latest w* (solver.picard)
+  Real picard_change = 0;  // max |w*_k - w*_{k-1}| / max |w*_k| of the last one (0 without Picard)
   // Wall seconds of the phases on this rank (device fenced at each phase end).
   struct Phases {
     double vof = 0, rheology = 0, momentum = 0, viscous = 0, pressure = 0;
@@ -51,7 +53,8 @@ struct StepperOptions {
   Real poisson_tol = 1e-8, viscous_tol = 1e-8;
   int poisson_max_iterations = 200, viscous_max_cycles = 100;
   bool start_rotating = false;  // step 0 replaces u by the rigid rotation U (init.motion = solid-body)
-  bool consistent_transport = true;  // momentum carried with the VoF mass fluxes (false: advective form)
+  bool consistent_transport = true;
+  int picard = 0;  // extra predictor solves per step with eta recomputed from w* (solver.picard)  // momentum carried with the VoF mass fluxes (false: advective form)
 };
 StepperOptions stepper_options(const Scene& scene);
 rheology::MixtureParams mixture_params(const Scene& scene);
@@ -82,12 +85,13 @@ class Stepper {
   viscous::ViscousSolver visc_;
   std::unique_ptr<pressure::PoissonSolver> poisson_;
   ScalarField rho_, eta_, gd_, q_, div_, air_w_, phi_, mass_old_, mass_new_;
-  FaceField rho_f_, beta_f_, rhs_, urig_, w_, mflux_, w_tilde_, w_tmp_;
+  FaceField rho_f_, beta_f_, rhs_, urig_, w_, mflux_, w_tilde_, w_tmp_, w_prev_;
 
   void update_properties();
   void split_velocity();  // w = u - U, ghosts included
   void cell_mass(const ScalarField& mass);  // kappa rho(alpha, c), every stored cell
   void transport(Real dt, Real cfl);        // w_tilde_ from w_ and the VoF fluxes
+  viscous::SolveStats predictor(Real dt, StepStats& out);  // w_ = w*, with the Picard passes
   momentum::Couplings couplings() const;
   momentum::PredictorInputs predictor_inputs() const;
   pressure::SolveStats project(Real dt);

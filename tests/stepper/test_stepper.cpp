@@ -139,3 +139,30 @@ TEST_CASE("stepper: short santos 2D run rolls the bed", "[stepper][verification]
   CHECK(pres <= 1e-8);
   CHECK(vres <= 1e-8);
 }
+
+// solver.picard: each pass recomputes eta from the latest w* and solves
+// again; the passes contract, slowly: in the first step from rest (eta from
+// eta_max to mu p/|gd|) the last pass changes w* by 0.42 (relative, max
+// norm) after 1 pass and 0.27 after 3 (measured, N = 32).
+TEST_CASE("stepper: Picard passes on the lagged viscosity contract", "[stepper][verification]") {
+  Real change[2] = {0, 0};
+  int passes[2] = {0, 0};
+  const int picard[2] = {1, 3};
+  for (int n = 0; n < 2; ++n) {
+    const Scene scene = santos_2d(32, 1.45, 0.314);
+    DrumSetup s = make_drum_setup(scene, MPI_COMM_WORLD);
+    StepperOptions opt = stepper_options(scene);
+    opt.picard = picard[n];
+    Stepper st(s, opt, mixture_params(scene), 1.45);
+    for (int k = 0; k < 3; ++k) {
+      const StepStats ss = st.step();
+      CHECK(ss.nonfinite == 0);
+      if (k == 0) { change[n] = ss.picard_change; passes[n] = ss.picard; }
+    }
+  }
+  INFO("first step: change of w* in the last pass " << change[0] << " (1 pass), " << change[1] << " (3 passes)");
+  CHECK(passes[0] == 1);
+  CHECK(passes[1] == 3);
+  CHECK(change[0] > 1e-6);
+  CHECK(change[1] < 0.75 * change[0]);
+}
