@@ -62,15 +62,15 @@ std::vector<int> prepare(const SweepPlan& plan) {
     if (!plan_mismatch(o).empty() || !std::filesystem::exists(o.out_dir + "/" + kPlanFile))
       throw InputError(std::string("--out: ") + e.what());
   }
-  std::vector<int> todo;
+  std::vector<int> pending;
   for (const SweepCase& c : plan.cases) {
     if (o.sweep_case >= 0 && c.index != o.sweep_case) continue;
     const CaseState s = read_case_record(o.out_dir, c).state;
     if (s == CaseState::finished) continue;
     if (s == CaseState::failed && !o.retry_failed) continue;
-    todo.push_back(c.index);
+    pending.push_back(c.index);
   }
-  return todo;
+  return pending;
 }
 
 int group_size_of(const RunOptions& o, int world) {
@@ -123,28 +123,28 @@ int sweep_command(const RunOptions& o, MPI_Comm comm) {
   }
   const int group_size = group_size_of(o, size);
   std::string error;
-  std::vector<int> todo;
+  std::vector<int> pending;
   if (rank == 0) {
     try {
-      todo = prepare(plan);
+      pending = prepare(plan);
     } catch (const InputError& e) {
       error = e.what();
     }
   }
   share_error(error, comm);
   if (!error.empty()) throw InputError(error);
-  share_ints(todo, comm);
+  share_ints(pending, comm);
   const int in_scope = o.sweep_case >= 0 ? 1 : static_cast<int>(plan.cases.size());
-  const int skipped = o.sweep_merge ? 0 : in_scope - static_cast<int>(todo.size());
+  const int skipped = o.sweep_merge ? 0 : in_scope - static_cast<int>(pending.size());
   if (rank == 0 && !o.sweep_merge)
-    std::fprintf(stderr, "sweep: %d cases, %d done before, %d to run%s\n", in_scope, skipped, int(todo.size()),
+    std::fprintf(stderr, "sweep: %d cases, %d done before, %d to run%s\n", in_scope, skipped, int(pending.size()),
                  o.jobs > 1 ? (" as " + std::to_string(o.jobs) + " processes at a time").c_str()
                             : (" on " + std::to_string((size + group_size - 1) / group_size) + " group(s) of " +
                                std::to_string(group_size) + " rank(s)").c_str());
   int status = 0;
-  if (!todo.empty()) {
-    if (o.jobs > 1) status = run_as_jobs(plan, todo, o.jobs);
-    else status = run_in_groups(plan, todo, group_size, comm);
+  if (!pending.empty()) {
+    if (o.jobs > 1) status = run_as_jobs(plan, pending, o.jobs);
+    else status = run_in_groups(plan, pending, group_size, comm);
   }
   if (rank == 0) {
     const int s = finish(plan, skipped);

@@ -32,18 +32,7 @@ ARGS = ["--omega", "1.45", "--fill", "0.314", "--cells", "32", "--time", "0.8", 
         "--set", "output.checkpoint_interval=0.1", "--set", "output.snapshot_interval=0.2",
         "--set", "output.picture_interval=10"]
 FIELDS = ["alpha", "u_x", "u_y", "p"]
-failures = []
-
-
-def ours(text):
-    """Our stderr lines; Open MPI may add its own ("[host:pid] mca_sharedfp_...") when /tmp is busy."""
-    return [l for l in text.strip().splitlines() if l.startswith("drum_kokkos")]
-
-
-def expect(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+from run_checks import expect, failures, ours  # noqa: E402 (tests/run/run_checks.py)
 
 
 def run(out, *extra):

@@ -38,18 +38,7 @@ EXE = os.environ["DRUM_KOKKOS"]
 MPIRUN = os.environ.get("DRUM_MPIRUN", "mpirun --oversubscribe --allow-run-as-root").split()
 ARGS = ["--omega", "1.45", "--fill", "0.314", "--cells", "48", "--time", "0.3",
         "--set", "output.snapshot_interval=0.1", "--set", "output.picture_interval=0.15"]
-failures = []
-
-
-def ours(text):
-    """Our stderr lines; Open MPI may add its own ("[host:pid] mca_sharedfp_...") when /tmp is busy."""
-    return [l for l in text.strip().splitlines() if l.startswith("drum_kokkos")]
-
-
-def expect(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+from run_checks import expect, failures, ours  # noqa: E402 (tests/run/run_checks.py)
 
 
 def run(args, ranks=1):
