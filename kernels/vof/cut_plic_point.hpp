@@ -10,9 +10,9 @@
 // out exact. Normal, 2D: the scheme's normal and the ELVIRA candidates of the
 // master's block are ranked by the misfit of the block cells that are not in
 // any group (their fractions in their own open regions against alpha; closed
-// cells and other groups hold no fraction of their own), then LVIRA
-// golden-section and Gauss-Newton on the angle drive that misfit to zero for
-// a line. 3D: mixed Youngs-centred of the master's block.
+// cells and other groups hold no fraction of their own), then Gauss-Newton
+// on the angle from the best of them drives that misfit to zero for a line
+// (a direction scan only where it stays large). 3D: mixed Youngs-centred of the master's block.
 #pragma once
 
 #include "kernels/vof/normal_point.hpp"
@@ -75,6 +75,7 @@ struct CutBlock {
   bool member[27];
   Real st[27];
   Real wa, wv;  // sum kappa alpha and sum kappa over the group's members
+  bool lone_box;  // the group is one uncut cell
   int nitem;
   unsigned mask[kItems];  // members of each item, bits of the 5x5 columns
   Real item_a[kItems], item_w[kItems];
@@ -107,17 +108,12 @@ KOKKOS_INLINE_FUNCTION void build_items(const CutMetric& met, int mi, int mj, in
     }
 }
 
+// The block's alpha, the group's members and sums (kappa and alpha only:
+// cheap, so pure groups stop here); then the open regions of the 5x5 columns
+// and the fit items, which only the groups that get a plane pay.
 template <int D>
-KOKKOS_INLINE_FUNCTION void build_block(const CutMetric& met, const ScalarField& alpha, int mi, int mj, int mk,
-                                        bool singleton, CutBlock& B) {
-  for (int q = -2; q <= 2; ++q)
-    for (int p = -2; p <= 2; ++p) {
-      const int c = c5(p, q);
-      B.kap[c] = met.kappa(mi + p, mj + q, mk);
-      B.cut[c] = cut_region(met, mi + p, mj + q, mk, B.P[c]);
-      B.area[c] = B.cut[c] ? poly_area(B.P[c]) : Real(1);
-      if (!B.cut[c]) unit_square(B.P[c]);
-    }
+KOKKOS_INLINE_FUNCTION void block_values(const CutMetric& met, const ScalarField& alpha, int mi, int mj, int mk,
+                                         bool singleton, CutBlock& B) {
   const int rz = D == 3 ? 1 : 0;
   Real sa = 0, sv = 0;
   for (int s = 0; s < 27; ++s) { B.st[s] = 0; B.member[s] = false; }
@@ -134,6 +130,21 @@ KOKKOS_INLINE_FUNCTION void build_block(const CutMetric& met, const ScalarField&
       }
   B.wa = sa;
   B.wv = sv;
+}
+
+template <int D>
+KOKKOS_INLINE_FUNCTION void block_regions(const CutMetric& met, int mi, int mj, int mk, CutBlock& B) {
+  for (int q = -2; q <= 2; ++q)
+    for (int p = -2; p <= 2; ++p) {
+      const int c = c5(p, q);
+      B.kap[c] = met.kappa(mi + p, mj + q, mk);
+      B.cut[c] = cut_region(met, mi + p, mj + q, mk, B.P[c]);
+      B.area[c] = B.cut[c] ? poly_area(B.P[c]) : Real(1);
+      if (!B.cut[c]) unit_square(B.P[c]);
+    }
+  int nm = 0;
+  for (int s = 0; s < 27; ++s) nm += B.member[s] ? 1 : 0;
+  B.lone_box = nm == 1 && !B.cut[c5(0, 0)];
   build_items<D>(met, mi, mj, mk, B);
 }
 
@@ -149,11 +160,16 @@ KOKKOS_INLINE_FUNCTION Real col_fraction(const CutBlock& B, int p, int q, int r,
 // exact fractions and their merged mean give the same plane.
 template <int D>
 KOKKOS_INLINE_FUNCTION Real group_alpha(const CutBlock& B, const Real m[3]) {
-  Real lo = Real(1e300), hi = Real(-1e300);
+  if (B.lone_box) return cell_alpha<D>(m, B.st[13]);  // the rectangle's closed form
+  Real bp[kBreakMax], lo = Real(1e300), hi = Real(-1e300);
+  int n = 0, nv = 0;
   for (int s = 0; s < 27; ++s) {
     if (!B.member[s]) continue;
     const Real off[3] = {Real(s % 3 - 1), Real((s / 3) % 3 - 1), Real(s / 9 - 1)};
-    poly_span<D>(B.P[c5(s % 3 - 1, (s / 3) % 3 - 1)], m, off, lo, hi);
+    const Poly& P = B.P[c5(s % 3 - 1, (s / 3) % 3 - 1)];
+    nv += D == 3 ? 2 * P.n : P.n;
+    poly_breaks<D>(P, m, off, bp, n);
+    poly_span<D>(P, m, off, lo, hi);
   }
   auto f = [&](Real a) {
     Real v = 0;
@@ -164,7 +180,8 @@ KOKKOS_INLINE_FUNCTION Real group_alpha(const CutBlock& B, const Real m[3]) {
       }
     return v;
   };
-  return solve_monotone(f, B.wa, lo, hi, B.wv);
+  if (nv > n) return solve_monotone(f, B.wa, lo, hi, B.wv);  // more vertices than the list holds
+  return solve_piecewise<D>(f, B.wa, B.wv, bp, n);
 }
 
 // 2D: misfit of the line at angle th; its residuals in res[] when given.
@@ -185,52 +202,44 @@ KOKKOS_INLINE_FUNCTION Real cut_misfit(const CutBlock& B, Real th, Real m[3], Re
   return e;
 }
 
-// Golden section of the angle over th +- w, then Gauss-Newton (steps halved
-// until the misfit falls; quadratic for data a line reproduces exactly).
-KOKKOS_INLINE_FUNCTION void refine_angle(const CutBlock& B, Real w, Real& th, Real& best) {
-  Real mt[3], at;
-  if (best > Real(1e-28)) {
-    const Real gr = Real(0.6180339887498949);
-    Real lo = th - w, hi = th + w;
-    Real x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
-    Real f1 = cut_misfit(B, x1, mt, at, nullptr), f2 = cut_misfit(B, x2, mt, at, nullptr);
-    for (int it = 0; it < 14; ++it) {
-      if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - gr * (hi - lo); f1 = cut_misfit(B, x1, mt, at, nullptr); }
-      else { lo = x1; x1 = x2; f1 = f2; x2 = lo + gr * (hi - lo); f2 = cut_misfit(B, x2, mt, at, nullptr); }
-    }
-    const Real tg = Real(0.5) * (lo + hi), eg = cut_misfit(B, tg, mt, at, nullptr);
-    if (eg < best) { best = eg; th = tg; }
-  }
-  for (int it = 0; it < 8 && best > Real(1e-30); ++it) {
-    Real r0[kItems], rp[kItems], rm[kItems];
-    const Real dh = Real(1e-7);
-    cut_misfit(B, th, mt, at, r0);
+// Gauss-Newton on the angle from th (one-sided Jacobian from the residuals
+// of the accepted point; steps halved until the misfit falls): quadratic for
+// data a line reproduces exactly; stops once the step is below 1e-10 rad or
+// a step gains less than 10 % (the misfit of data no line fits: Gauss-Newton
+// is only linear there, and the last digits of the angle change nothing).
+KOKKOS_INLINE_FUNCTION void gauss_newton_angle(const CutBlock& B, Real& th, Real& best) {
+  Real mt[3], at, r0[kItems], rp[kItems], rn[kItems];
+  best = cut_misfit(B, th, mt, at, r0);
+  const Real dh = Real(1e-7);
+  for (int it = 0; it < 10 && best > Real(1e-30); ++it) {
     cut_misfit(B, th + dh, mt, at, rp);
-    cut_misfit(B, th - dh, mt, at, rm);
     Real jr = 0, jj = 0;
     for (int l = 0; l < B.nitem; ++l) {
-      const Real J = (rp[l] - rm[l]) / (2 * dh);
+      const Real J = (rp[l] - r0[l]) / dh;
       jr += J * r0[l];
       jj += J * J;
     }
     if (!(jj > 0)) break;
     Real step = -jr / jj, en = best;
     int h = 0;
-    for (; h < 12; ++h) {
-      en = cut_misfit(B, th + step, mt, at, nullptr);
+    for (; h < 6; ++h) {
+      en = cut_misfit(B, th + step, mt, at, rn);
       if (en < best) break;
       step *= Real(0.5);
     }
-    if (h == 12) break;
+    if (h == 6) break;
+    const bool slow = en > Real(0.9) * best;
     best = en;
     th += step;
+    for (int l = 0; l < B.nitem; ++l) r0[l] = rn[l];
+    if (kmath::fabs(step) < Real(1e-10) || slow) break;
   }
 }
 
 // 2D normal of the group: best start among the scheme's normal, the ELVIRA
-// candidates and Youngs, refined; where that still misfits (the block's
-// column sums are biased next to the wall by closed cells and group means),
-// a scan of all directions looks for a better basin.
+// candidates and Youngs, then Gauss-Newton; where that still misfits (the
+// block's column sums are biased next to the wall by closed cells and group
+// means), a scan of all directions looks for a better basin.
 KOKKOS_INLINE_FUNCTION Real cut_normal2(const CutBlock& B, const Real m0[3], Real m[3], Real& a) {
   Real th = kmath::atan2(m0[1], m0[0]), mt[3], at;
   Real best = cut_misfit(B, th, m, a, nullptr);
@@ -243,7 +252,7 @@ KOKKOS_INLINE_FUNCTION Real cut_normal2(const CutBlock& B, const Real m0[3], Rea
     const Real e = cut_misfit(B, tc, mt, at, nullptr);
     if (e < best) { best = e; th = tc; }
   }
-  refine_angle(B, Real(0.12), th, best);
+  gauss_newton_angle(B, th, best);
   if (best > Real(1e-3)) {
     const Real dth = Real(6.283185307179586) / 96;
     Real ts = th, bs = Real(1e300);
@@ -252,7 +261,7 @@ KOKKOS_INLINE_FUNCTION Real cut_normal2(const CutBlock& B, const Real m0[3], Rea
       if (e < bs) { bs = e; ts = th + t * dth; }
     }
     if (bs < best) {
-      refine_angle(B, dth, ts, bs);
+      gauss_newton_angle(B, ts, bs);
       if (bs < best) { best = bs; th = ts; }
     }
   }
@@ -286,12 +295,13 @@ KOKKOS_INLINE_FUNCTION bool group_plane(const CutMetric& met, const ScalarField&
                                         Real& a) {
   const Real c = alpha(i, j, k);
   CutBlock B;
-  build_block<D>(met, alpha, i, j, k, false, B);
+  block_values<D>(met, alpha, i, j, k, false, B);
   const Real ag = B.wa / B.wv;
   if (!(ag > kPureEpsN && ag < 1 - kPureEpsN)) {
     if (!(c > kPureEpsN && c < 1 - kPureEpsN)) return false;
-    build_block<D>(met, alpha, i, j, k, true, B);  // a mixed cell of a pure group (unmerged start): alone
+    block_values<D>(met, alpha, i, j, k, true, B);  // a mixed cell of a pure group (unmerged start): alone
   }
+  block_regions<D>(met, i, j, k, B);
   block_plane<D, S>(B, m, a);
   return true;
 }
@@ -316,7 +326,8 @@ KOKKOS_INLINE_FUNCTION bool slave_plane(const CutMetric& met, const ScalarField&
   const Real c = alpha(i, j, k);
   if (!(c > kPureEpsN && c < 1 - kPureEpsN)) return false;
   CutBlock B;
-  build_block<D>(met, alpha, i, j, k, true, B);
+  block_values<D>(met, alpha, i, j, k, true, B);
+  block_regions<D>(met, i, j, k, B);
   block_plane<D, S>(B, m, a);
   return true;
 }

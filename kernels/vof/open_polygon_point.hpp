@@ -11,8 +11,10 @@
 //   3D  V(a) = ∫_z0^z1 A(a - m2 z) dz               (A is piecewise quadratic
 //        in its argument: Simpson between the breakpoints where a - m2 z hits
 //        a vertex projection is exact)
-// and the plane constant solves V(a) = alpha |P| (bracketed Illinois on the
-// monotone V). Fixed-size arrays only: device code.
+// and the plane constant solves V(a) = alpha |P|: V is piecewise quadratic
+// (2D) / cubic (3D) between the vertex projections, so bisect over those and
+// solve the one bracketing piece (closed form in 2D, Illinois in 3D).
+// Fixed-size arrays only: device code.
 #pragma once
 
 #include "core/geometry/drum_metric.hpp"
@@ -137,14 +139,12 @@ KOKKOS_INLINE_FUNCTION void poly_span(const Poly& P, const Real m[3], const Real
   }
 }
 
-// Root of the monotone f(a) = target in [lo, hi] with f(lo) <= target <=
-// f(hi): Illinois (regula falsi with halving of the stale end), which keeps
-// the bracket and converges superlinearly on every polynomial piece.
+// Root of the monotone f(a) = target in [lo, hi] with f(lo) - target = flo
+// < 0 < fhi = f(hi) - target: Illinois (regula falsi with halving of the
+// stale end), which keeps the bracket and converges superlinearly on every
+// polynomial piece.
 template <class F>
-KOKKOS_INLINE_FUNCTION Real solve_monotone(const F& f, Real target, Real lo, Real hi, Real scale) {
-  Real flo = f(lo) - target, fhi = f(hi) - target;
-  if (!(flo < 0)) return lo;
-  if (!(fhi > 0)) return hi;
+KOKKOS_INLINE_FUNCTION Real illinois(const F& f, Real target, Real lo, Real hi, Real flo, Real fhi, Real scale) {
   int side = 0;
   Real x = Real(0.5) * (lo + hi);
   const Real tol = Real(4e-16) * scale;
@@ -166,14 +166,76 @@ KOKKOS_INLINE_FUNCTION Real solve_monotone(const F& f, Real target, Real lo, Rea
   return x;
 }
 
+template <class F>
+KOKKOS_INLINE_FUNCTION Real solve_monotone(const F& f, Real target, Real lo, Real hi, Real scale) {
+  const Real flo = f(lo) - target, fhi = f(hi) - target;
+  if (!(flo < 0)) return lo;
+  if (!(fhi > 0)) return hi;
+  return illinois(f, target, lo, hi, flo, fhi, scale);
+}
+
+// Root t in [0, 1] of the quadratic through (0, f0 < 0), (1/2, fm), (1, f1 >= 0),
+// monotone there (one root in [0, 1]); the cancellation-free pair of roots.
+KOKKOS_INLINE_FUNCTION Real quadratic_root01(Real f0, Real fm, Real f1) {
+  const Real A = 2 * f0 - 4 * fm + 2 * f1, B = -3 * f0 + 4 * fm - f1, C = f0;
+  if (kmath::fabs(A) <= Real(1e-14) * (kmath::fabs(B) + kmath::fabs(C))) return B != 0 ? -C / B : Real(0.5);
+  const Real sq = kmath::sqrt(kmath::max(B * B - 4 * A * C, Real(0)));
+  const Real qq = Real(-0.5) * (B + (B >= 0 ? sq : -sq));
+  if (qq == 0) return Real(0.5);
+  const Real r1 = qq / A, r2 = C / qq;
+  auto dist = [](Real r) { return r < 0 ? -r : (r > 1 ? r - 1 : Real(0)); };
+  return kmath::clamp(dist(r1) <= dist(r2) ? r1 : r2, Real(0), Real(1));
+}
+
+constexpr int kBreakMax = 96;
+
+// Vertex projections of a region shifted by `off` onto m: the plane constants
+// where its volume changes polynomial piece (3D: also + m2, the prism's top).
+template <int D>
+KOKKOS_INLINE_FUNCTION void poly_breaks(const Poly& P, const Real m[3], const Real off[3], Real* bp, int& n) {
+  const Real sh = m[0] * off[0] + m[1] * off[1] + (D == 3 ? m[2] * off[2] : Real(0));
+  for (int k = 0; k < P.n && n + 2 <= kBreakMax; ++k) {
+    const Real p = m[0] * P.x[k] + m[1] * P.y[k] + sh;
+    bp[n++] = p;
+    if (D == 3) bp[n++] = p + m[2];
+  }
+}
+
+// Root of the monotone f(a) = target, 0 < target < full, f piecewise of
+// degree D in a with its pieces joined at bp[0..n) (f = 0 at the lowest,
+// full at the highest): sort, bisect over the breakpoints, then on the
+// bracketing piece the closed-form root of the quadratic through its ends and
+// midpoint (2D: exact), Illinois on the cubic piece (3D).
+template <int D, class F>
+KOKKOS_INLINE_FUNCTION Real solve_piecewise(const F& f, Real target, Real full, Real* bp, int n) {
+  for (int k = 1; k < n; ++k)
+    for (int l = k; l > 0 && bp[l - 1] > bp[l]; --l) { const Real t = bp[l]; bp[l] = bp[l - 1]; bp[l - 1] = t; }
+  if (!(target > 0)) return bp[0];
+  if (!(target < full)) return bp[n - 1];
+  int l = 0, h = n - 1;
+  Real fl = -target, fh = full - target;
+  while (h - l > 1) {
+    const int c = (l + h) / 2;
+    const Real fc = f(bp[c]) - target;
+    if (fc < 0) { l = c; fl = fc; }
+    else { h = c; fh = fc; }
+  }
+  const Real x0 = bp[l], x1 = bp[h];
+  if (!(x1 > x0)) return x0;
+  if (D == 3) return fh > 0 ? illinois(f, target, x0, x1, fl, fh, full) : x1;
+  const Real fm = f(Real(0.5) * (x0 + x1)) - target;
+  return x0 + quadratic_root01(fl, fm, fh) * (x1 - x0);
+}
+
 // The plane constant with poly_volume<D>(P, m, a) = c |P| for one region.
 template <int D>
 KOKKOS_INLINE_FUNCTION Real poly_alpha(const Poly& P, const Real m[3], Real c, Real open) {
-  Real lo = Real(1e300), hi = Real(-1e300);
+  Real bp[kBreakMax];
+  int n = 0;
   const Real off[3] = {0, 0, 0};
-  poly_span<D>(P, m, off, lo, hi);
+  poly_breaks<D>(P, m, off, bp, n);
   auto f = [&](Real a) { return poly_volume<D>(P, m, a); };
-  return solve_monotone(f, c * open, lo, hi, open);
+  return solve_piecewise<D>(f, c * open, open, bp, n);
 }
 
 // Granular and open volume of the donor slab of relative width s at the

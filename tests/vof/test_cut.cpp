@@ -22,7 +22,7 @@ struct CutRun {
   std::vector<Real> field;  // alpha in global (i, j) order, on rank 0's view of its block
 };
 
-CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposition** keep) {
+CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposition** keep, bool open_poly = false) {
   DrumGridSpec spec;
   spec.dim = 2;
   spec.cells = cells;
@@ -41,7 +41,8 @@ CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposit
   const Real omega = 2.0;
   drum_rotation_velocity(g, geo, shape, omega, u);
   dec->exchange(u);
-  VofAdvector vof(*dec, geo.kappa, geo.aperture);  // rectangle PLIC: the open-polygon path is ~40x slower here
+  // open_poly: the drum default (open-polygon PLIC); else the rectangle PLIC.
+  VofAdvector vof = open_poly ? VofAdvector(*dec, geo) : VofAdvector(*dec, geo.kappa, geo.aperture);
   vof.fill_ghosts(alpha);
   vof.fill_ghosts(c);
   CutRun r;
@@ -84,6 +85,23 @@ TEST_CASE("VoF through cut cells stays bounded and conserves species", "[vof][un
   INFO("species " << r.s0 << " -> " << r.s1 << ", alpha in [" << r.lo << ", " << r.hi << "]");
   WARN("cut cells: species drift " << std::fabs(r.s1 - r.s0) / r.m0 << ", mass drift " << std::fabs(r.m1 - r.m0) / r.m0
                                    << ", alpha in [" << r.lo << ", 1 + " << r.hi - 1 << "]");
+  CHECK(std::fabs(r.s1 - r.s0) < 1e-12 * r.m0);
+  CHECK(r.lo >= -1e-12);
+  CHECK(r.hi <= 1 + 1e-12);
+  delete dec;
+}
+
+// The same 1000 steps through the open-polygon PLIC (the stepper's default):
+// mass, bounds and species as on the rectangle path.
+TEST_CASE("Open-polygon VoF conserves mass and species and stays bounded over 1000 steps", "[vof][unit][open_cut]") {
+  ScalarField a;
+  Decomposition* dec = nullptr;
+  const CutRun r = run_cut(32, 1000, MPI_COMM_SELF, &a, &dec, true);
+  WARN("open polygon: mass drift " << std::fabs(r.m1 - r.m0) / r.m0 << ", species drift "
+                                   << std::fabs(r.s1 - r.s0) / r.m0 << ", alpha in [" << r.lo << ", 1 + " << r.hi - 1
+                                   << "]");
+  CHECK(r.merged > 0);
+  CHECK(std::fabs(r.m1 - r.m0) < 1e-12 * r.m0);
   CHECK(std::fabs(r.s1 - r.s0) < 1e-12 * r.m0);
   CHECK(r.lo >= -1e-12);
   CHECK(r.hi <= 1 + 1e-12);
