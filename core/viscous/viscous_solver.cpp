@@ -1,7 +1,9 @@
 // Hierarchy, V-cycle and GMRES of the implicit viscous solve (viscous_solver.hpp).
 #include "core/viscous/viscous_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -54,6 +56,39 @@ void deviation(const Grid& g, const ViscousCoef& c, const FaceField& u, const Fa
       xf(i, j, k) = on ? uf(i, j, k) - wf(i, j, k) : Real(0);
       bf(i, j, k) = on ? rf(i, j, k) - rho(i, j, k) * inv_dt * wf(i, j, k) : Real(0);
     });
+  }
+}
+
+// trace >= 2, rank 0 only: where the residual left at the end of a solve
+// lives (its share on stiff faces and per viscosity band, its largest faces).
+void trace_residual(const Grid& g, const ViscousCoef& c, const IntField* stiff, const FaceField& r) {
+  const auto eta = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.eta_c);
+  double tot = 0, on_stiff = 0, band[4] = {0, 0, 0, 0};
+  struct Top { double v; int f, i, j; };
+  std::vector<Top> top;
+  for (int f = 0; f < g.dim; ++f) {
+    const auto rh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), r[f]);
+    const auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stiff[f]);
+    const Range3 fr = g.faces(f);
+    for (int j = fr.lo[1]; j < fr.hi[1]; ++j)
+      for (int i = fr.lo[0]; i < fr.hi[0]; ++i) {
+        const double v = double(rh(i, j, 0)) * rh(i, j, 0);
+        tot += v;
+        if (sh(i, j, 0)) on_stiff += v;
+        const double e = std::max(eta(i, j, 0), eta(i - (f == 0), j - (f == 1), 0));
+        band[e > 100 ? 0 : e > 1 ? 1 : e > 1e-3 ? 2 : 3] += v;
+        top.push_back({v, f, i, j});
+      }
+  }
+  std::partial_sort(top.begin(), top.begin() + std::min<size_t>(8, top.size()), top.end(),
+                    [](const Top& a, const Top& b) { return a.v > b.v; });
+  std::fprintf(stderr, "viscous trace: residual share stiff %.3f, eta>100 %.3f, 1..100 %.3f, 1e-3..1 %.3f, air %.3f\n",
+               on_stiff / tot, band[0] / tot, band[1] / tot, band[2] / tot, band[3] / tot);
+  for (size_t n = 0; n < std::min<size_t>(8, top.size()); ++n) {
+    const Top& t = top[n];
+    std::fprintf(stderr, "viscous trace:   f %d i %d j %d share %.3f eta %.3g | %.3g\n", t.f, t.i - g.ng[0] + g.offset[0],
+                 t.j - g.ng[1] + g.offset[1], t.v / tot, double(eta(t.i, t.j, 0)),
+                 double(eta(t.i - (t.f == 0), t.j - (t.f == 1), 0)));
   }
 }
 
@@ -183,7 +218,9 @@ void ViscousSolver::vcycle(int l) {
     return;
   }
   const int n_stiff = l < opt_.stiff_levels ? opt_.stiff_sweeps : 0;
-  for (int s = 0; s < opt_.pre_sweeps; ++s) sweep(l, true);
+  const int n_pre = l > 0 && opt_.coarse_pre_sweeps >= 0 ? opt_.coarse_pre_sweeps : opt_.pre_sweeps;
+  const int n_post = l > 0 && opt_.coarse_post_sweeps >= 0 ? opt_.coarse_post_sweeps : opt_.post_sweeps;
+  for (int s = 0; s < n_pre; ++s) sweep(l, true);
   {
     ScopedRegion region("viscous::stiff");
     for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
@@ -194,14 +231,15 @@ void ViscousSolver::vcycle(int l) {
   const Transfer t{L.g, C.g};
   restrict_residual(t, L.c, L.r, C.c, C.b);
   set_zero(C.g, C.x);
-  for (int q = 0; q < (l + 2 == levels() ? 1 : opt_.gamma); ++q) vcycle(l + 1);
+  const int n_visits = l + 2 == levels() || l >= opt_.gamma_levels ? 1 : opt_.gamma;
+  for (int q = 0; q < n_visits; ++q) vcycle(l + 1);
   prolong_add(t, C.x, L.c, L.x);
   exchange(L.x, L.g);
   {
     ScopedRegion region("viscous::stiff");
     for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
   }
-  for (int s = 0; s < opt_.post_sweeps; ++s) sweep(l, false);
+  for (int s = 0; s < n_post; ++s) sweep(l, false);
 }
 
 // M^-1 v: one V-cycle from zero with v as the fine right-hand side (read
@@ -272,6 +310,7 @@ Real ViscousSolver::gmres_cycle(Real tol_abs, int max_it, int& it) {
     s[j] = cs[j] * s[j];
     res = std::fabs(s[j + 1]);
     ++it;
+    if (opt_.trace && dec_.rank() == 0) std::fprintf(stderr, "viscous trace: it %d res %.3e\n", it, res / trace_scale_);
   }
   std::vector<Real> y(j, 0);  // back substitution H y = s
   for (int i = j - 1; i >= 0; --i) {
@@ -351,12 +390,16 @@ SolveStats ViscousSolver::solve(FaceField& u, const FaceField& rhs, Real dt, Rea
   SolveStats st;
   Real res = initial_guess(dt);
   st.initial_residual = res / scale;
+  trace_scale_ = scale;
+  if (opt_.trace && dec_.rank() == 0)
+    std::fprintf(stderr, "viscous trace: dt %.4e initial %.3e (|rhs| %.3e)\n", dt, st.initial_residual, scale);
   while (res / scale > tol && st.iterations < max_cycles) {
     const int m = std::min(opt_.restart, max_cycles - st.iterations);
     res = gmres_cycle(tol * scale, m, st.iterations);
   }
   st.final_residual = res / scale;
   st.converged = st.final_residual <= tol;
+  if (opt_.trace >= 2 && dec_.rank() == 0 && g.dim == 2) trace_residual(g, lv_[0].c, lv_[0].stiff, rk_);
   if (opt_.guess) {
     axpby(g, 1, xk_, -1, incr_);  // incr_ held the guess on entry
     dt_prev_ = dt;

@@ -45,6 +45,9 @@ struct ViscousOptions {
   // and Z (for a preconditioner that changes between iterations).
   int flexible = 0;
   int gamma = 1;           // 1 V-cycle, 2 W-cycle
+  int gamma_levels = 1 << 20;  // gamma applies below the finest gamma_levels levels only (V-cycle deeper)
+  // Sweeps on the coarse levels (1 .. coarsest - 1); < 0: pre_sweeps / post_sweeps.
+  int coarse_pre_sweeps = -1, coarse_post_sweeps = -1;
   int eta_coarsening = 0;  // coarse cell eta: 0 arithmetic, 1 harmonic, 2 max of the children
   int edge_mean = 1;       // edge eta: 1 arithmetic (default, docs/viscous.md), 0 harmonic
   // Local relaxation: extra symmetric sweeps, after the pre- and before the
@@ -69,6 +72,9 @@ struct ViscousOptions {
   // 2 ranks (run_outputs: 9.7e-9 against 1e-9 allowed); it saved 0.4 of
   // 10 cycles per step.
   int guess = 0;
+  // 1: rank 0 prints every solve's relative residual per iteration (stderr;
+  // the diagnosis of hard steps, docs/viscous.md).
+  int trace = 0;
 };
 
 class ViscousSolver {
@@ -115,6 +121,7 @@ class ViscousSolver {
   FaceField urig_, xk_, bk_, rk_, w_;
   FaceField incr_;  // the last solve's increment (ViscousOptions::guess)
   Real dt_prev_ = 0;
+  Real trace_scale_ = 1;  // ||rhs|| of the solve being traced
   std::vector<FaceField> V_, Z_;
   long unknowns_ = 0;
   bool updated_ = false;

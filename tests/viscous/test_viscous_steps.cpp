@@ -6,6 +6,12 @@
 //   V_SCENE=santos V_DIM=2 V_N=64 V_STEPS=300 V_GAMMA=2 build/tests/drum_tests "[.viscous-steps]"
 // It checks only that every solve converged. The test at the end asserts the
 // bound of issue 5 on the real start-up steps of the santos section.
+// A reproducer of the hard steps: V_CHECKPOINT=DIR/checkpoint.h5 starts from
+// a drum_kokkos checkpoint of the same scene (e.g. santos 2D 256 at t = 0.22
+// s, `--set output.checkpoint_interval=0.22`), V_T_END stops at that time,
+// V_SAVE=FILE writes a checkpoint at the end or once t >= V_SAVE_AT (the
+// next reproducer's start),
+// V_VERBOSE=2 prints every step's count (1 also counts the viscous pieces).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -14,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/checkpoint.hpp"
 #include "core/scene/scene.hpp"
 #include "core/stepper/stepper.hpp"
 
@@ -32,6 +39,9 @@ viscous::ViscousOptions env_options() {
   o.min_coarse = ienv("V_MINC", o.min_coarse);
   o.restart = ienv("V_RESTART", o.restart);
   o.gamma = ienv("V_GAMMA", o.gamma);
+  o.gamma_levels = ienv("V_GAMMA_LEVELS", o.gamma_levels);
+  o.coarse_pre_sweeps = ienv("V_CPRE", o.coarse_pre_sweeps);
+  o.coarse_post_sweeps = ienv("V_CPOST", o.coarse_post_sweeps);
   o.eta_coarsening = ienv("V_ETAC", o.eta_coarsening);
   o.edge_mean = ienv("V_EDGE", o.edge_mean);
   o.stiff_sweeps = ienv("V_STIFF", o.stiff_sweeps);
@@ -40,6 +50,7 @@ viscous::ViscousOptions env_options() {
   o.assembled = ienv("V_ASSEMBLED", o.assembled);
   o.guess = ienv("V_GUESS", o.guess);
   o.flexible = ienv("V_FLEXIBLE", o.flexible);
+  o.trace = ienv("V_TRACE", o.trace);
   return o;
 }
 // Connected pieces (face neighbours, 2D/3D) of the cells with eta > eta_min:
@@ -81,6 +92,15 @@ int viscous_pieces(const Grid& g, const ScalarField& eta, Real eta_min, int& lar
   largest_rest = sizes.size() > 1 ? sizes[sizes.size() - 2] : 0;
   return pieces;
 }
+// The scene text a drum_kokkos checkpoint records (core/app/run_command.cpp:
+// everything but when the run ends and what it writes).
+std::string checkpoint_scene_text(const Scene& scene) {
+  Scene s = scene;
+  s.time.end = 0;
+  s.time.revs = 0;
+  s.output = Scene::Output{};
+  return s.canonical_toml();
+}
 }  // namespace
 
 TEST_CASE("viscous steps: cycle distribution of a scene", "[.viscous-steps]") {
@@ -92,19 +112,38 @@ TEST_CASE("viscous steps: cycle distribution of a scene", "[.viscous-steps]") {
   if (const char* e = std::getenv("V_SET")) o.push_back(parse_set_argument(e));
   const Scene scene = load_scene(scene_name, o, scene_search_dirs(DRUM_SCENE_DIR));
   DrumSetup s = make_drum_setup(scene, MPI_COMM_WORLD);
+  const std::string start = senv("V_CHECKPOINT", ""), save = senv("V_SAVE", "");
+  if (!start.empty()) {
+    io::read_checkpoint(start, *s.dec, s.state, checkpoint_scene_text(scene));
+    s.dec->exchange(s.state.alpha);
+    if (s.state.bidisperse()) s.dec->exchange(s.state.c);
+    s.dec->exchange(s.state.p);
+    s.dec->exchange(s.state.u);
+  }
+  const Real t_end = renv("V_T_END", 1e30), t_save = renv("V_SAVE_AT", 1e30);
+  bool saved = false;
+  const long step0 = s.state.step;
   StepperOptions so = stepper_options(scene);
   so.viscous = env_options();
+  so.viscous_max_cycles = ienv("V_MAXC", so.viscous_max_cycles);
   Stepper st(s, so, mixture_params(scene), scene.drum.omega);
-  const bool verbose = ienv("V_VERBOSE", 0) != 0;
+  const int verbose = ienv("V_VERBOSE", 0);
   std::vector<int> it;
   double secs = 0;
   int failed = 0;
-  for (int n = 0; n < steps; ++n) {
+  for (int n = 0; n < steps && s.state.t < t_end; ++n) {
     const StepStats ss = st.step();
     it.push_back(ss.viscous_iterations);
     secs += ss.seconds.viscous;
     failed += ss.viscous_residual > so.viscous_tol ? 1 : 0;
-    if (verbose && s.dec->size() == 1) {
+    if (!save.empty() && !saved && s.state.t >= t_save) {
+      io::write_checkpoint(save, *s.dec, s.state, checkpoint_scene_text(scene));
+      saved = true;
+    }
+    if (verbose == 2 && s.dec->rank() == 0)
+      std::printf("step %ld t %.4f dt %.3e cycles %d res %.2e viscous %.3f s\n", long(s.state.step), double(s.state.t),
+                  double(ss.dt), ss.viscous_iterations, double(ss.viscous_residual), ss.seconds.viscous);
+    if (verbose == 1 && s.dec->size() == 1) {
       int rest = 0;
       const int pieces = viscous_pieces(s.local(), st.viscosity(), renv("V_ETA_MIN", 1), rest);
       std::printf("step %d t %.4f dt %.3e cycles %d res %.2e pieces %d second %d\n", n + 1, s.state.t, ss.dt,
@@ -121,8 +160,9 @@ TEST_CASE("viscous steps: cycle distribution of a scene", "[.viscous-steps]") {
   int over = 0;
   for (int k = 0; k < n; ++k) {
     if (it[k] > 15) ++over;
-    if (it[k] >= mx - 2 && where.size() < 120) where += " " + std::to_string(k + 1) + ":" + std::to_string(it[k]);
+    if (it[k] >= mx - 2 && where.size() < 120) where += " " + std::to_string(step0 + k + 1) + ":" + std::to_string(it[k]);
   }
+  if (!save.empty() && !saved) io::write_checkpoint(save, *s.dec, s.state, checkpoint_scene_text(scene));
   if (s.dec->rank() == 0)
     std::printf("viscous steps %s dim=%s N=%s steps=%d t=%.3f: mean %.2f median %d p90 %d max %d over15 %d "
                 "failed %d | viscous %.2f s, %.2e s/cycle | maxima at%s\n",
