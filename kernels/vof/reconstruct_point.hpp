@@ -1,10 +1,12 @@
 // PLIC plane of one cell of the box kernel, pointwise: the normal of the
 // scheme S from the 3^d block of alpha (normal_point.hpp; S: 0 ELVIRA, 1 MYC,
-// 2 heights else ELVIRA, 3 heights else MYC, 4 MYC / ELVIRA per cell) and
+// 2 heights else ELVIRA, 3 heights else MYC, 4 MYC / ELVIRA per cell; 3D:
+// MYC polished by 3D LVIRA, lvira3_point.hpp) and
 // the plane constant of the rectangular cell (plic_point.hpp). Pure cells
 // (alpha within kPureEps of 0 or 1) get m = 0 and a = alpha.
 #pragma once
 
+#include "kernels/vof/lvira3_point.hpp"
 #include "kernels/vof/normal_point.hpp"
 #include "kernels/vof/reconstruct_plic.hpp"
 
@@ -31,6 +33,11 @@ KOKKOS_INLINE_FUNCTION void box_plane(const ScalarField& alpha, int i, int j, in
   } else {
     interface_normal<D, S>(st, m);
     if (D == 2 && (S == 2 || S == 3) && height_normal(alpha, i, j, k, m)) {
+      const Real n1 = l1(m);
+      for (int d = 0; d < 3; ++d) m[d] /= n1;
+    }
+    if (D == 3 && !columns_complete(st, m)) {
+      lvira3_polish(st, m);  // exact planes where MYC's columns are truncated
       const Real n1 = l1(m);
       for (int d = 0; d < 3; ++d) m[d] /= n1;
     }

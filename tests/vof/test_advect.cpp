@@ -128,7 +128,7 @@ VortexRun run_vortex(int n, int steps, MPI_Comm comm, bool uniform_c, ScalarFiel
 
 }  // namespace
 
-TEST_CASE("VoF translates planes exactly (2D ELVIRA, 3D mixed Youngs-centred)", "[vof][unit]") {
+TEST_CASE("VoF translates planes exactly (2D ELVIRA, 3D mixed Youngs-centred + LVIRA)", "[vof][unit]") {
   const Real U2[3] = {0.37, -0.21, 0};
   const Real k1[3] = {-2, 1, 0}, k2[3] = {1, 2, 0}, k3[3] = {1, 1, 0};
   translate_band(2, 32, k1, U2, 40, 0.4 / 32 / 0.37, MPI_COMM_SELF);
@@ -140,6 +140,10 @@ TEST_CASE("VoF translates planes exactly (2D ELVIRA, 3D mixed Youngs-centred)", 
   const Real k4[3] = {0, -1, 2}, k5[3] = {1, 1, 3};
   translate_band(3, 24, k4, U3, 12, 0.45 / 24 / 0.3, MPI_COMM_SELF);
   translate_band(3, 24, k5, U3, 12, 0.45 / 24 / 0.3, MPI_COMM_SELF);
+  // Steep diagonal planes (truncated 3-cell columns): the 3D LVIRA polish.
+  const Real k6[3] = {1, -1, 2}, k7[3] = {2, 1, -2};
+  translate_band(3, 24, k6, U3, 12, 0.45 / 24 / 0.3, MPI_COMM_SELF);
+  translate_band(3, 24, k7, U3, 12, 0.45 / 24 / 0.3, MPI_COMM_SELF);
 }
 
 TEST_CASE("VoF conserves total and species volume over 1000 steps, stays bounded", "[vof][unit]") {

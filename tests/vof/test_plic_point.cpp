@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/par_for.hpp"
+#include "kernels/vof/lvira3_point.hpp"
 #include "kernels/vof/normal_point.hpp"
 
 using namespace drum;
@@ -133,4 +134,38 @@ TEST_CASE("Interface normals are exact for planes", "[vof][unit]") {
       const Real s = std::fabs(n[0]) + std::fabs(n[1]) + std::fabs(n[2]);
       for (int a = 0; a < 3; ++a) CHECK(m[a] == Approx(n[a] / s).margin(1e-12));
     }
+}
+
+// 3D LVIRA polish (lvira3_point.hpp) from the MYC start: planes of random
+// orientation, also the steep diagonal ones whose 3-cell columns are
+// truncated (MYC alone: ~1e-5 there), through the centre cell of the block.
+TEST_CASE("3D LVIRA polish makes planes of every orientation exact", "[vof][unit]") {
+  std::mt19937 gen(4);
+  std::normal_distribution<Real> nd(0, 1);
+  std::uniform_real_distribution<Real> ud(-0.25, 0.25);
+  Real worst = 0, worst_myc = 0;
+  int tried = 0;
+  for (int t = 0; t < 400; ++t) {
+    Real n[3] = {nd(gen), nd(gen), nd(gen)};
+    const Real s = std::fabs(n[0]) + std::fabs(n[1]) + std::fabs(n[2]);
+    for (int a = 0; a < 3; ++a) n[a] /= s;
+    const Real off = ud(gen);  // plane through the centre cell, within a quarter cell of its centre
+    Real st[27];
+    for (int r = -1; r <= 1; ++r)
+      for (int q = -1; q <= 1; ++q)
+        for (int p = -1; p <= 1; ++p)
+          st[st_index(p, q, r)] = cell_fraction<3>(n, off + 0.5 * (n[0] + n[1] + n[2]) - n[0] * p - n[1] * q - n[2] * r);
+    if (st[13] < 1e-6 || st[13] > 1 - 1e-6) continue;
+    ++tried;
+    Real m[3];
+    interface_normal<3>(st, m);
+    for (int a = 0; a < 3; ++a) worst_myc = std::max(worst_myc, std::fabs(m[a] - n[a]));
+    if (!columns_complete(st, m)) lvira3_polish(st, m);  // as box_plane
+    const Real sm = std::fabs(m[0]) + std::fabs(m[1]) + std::fabs(m[2]);
+    for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(m[a] / sm - n[a]));
+  }
+  WARN("3D planes, " << tried << " random orientations: normal error MYC " << worst_myc << ", LVIRA polish " << worst);
+  CHECK(tried > 300);
+  CHECK(worst_myc > 1e-8);  // the start is not exact everywhere: the polish is what makes it so
+  CHECK(worst < 1e-12);
 }
