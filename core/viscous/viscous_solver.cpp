@@ -178,15 +178,18 @@ void ViscousSolver::set_dt(Real dt) {
   ScopedRegion region("viscous::set_dt");
   for (auto& L : lv_) {
     L.c.inv_dt = 1 / dt;
-    if (opt_.assembled) assemble_stencil(L.g, L.c, L.st);
+    const int grow = corners_on() && &L == &lv_[0] ? 1 : 0;
+    if (opt_.assembled) assemble_stencil(L.g, L.c, L.st, grow);
     else compute_inv_diag(L.g, L.c);
     if (opt_.stiff_sweeps > 0 && int(&L - &lv_[0]) < opt_.stiff_levels)
       for (int f = 0; f < L.g.dim; ++f) {
         dec_.exchange(L.c.inv_diag[f], L.g, f);  // the neighbours across a block edge: same set on any rank count
-        mark_stiff(L.g, L.c, f, opt_.stiff_ratio, L.stiff[f]);
+        mark_stiff(L.g, L.c, f, opt_.stiff_ratio, L.stiff[f], grow);
         if (opt_.assembled)
           for (int c = 0; c < 2; ++c) L.stiff_count[f][c] = list_faces(L.g, f, c, L.stiff[f], L.stiff_list[f][c]);
       }
+    if (grow)
+      for (int c = 0; c < 9; ++c) L.corner_count[c] = list_corners(L.g, L.stiff, c, L.corner_list[c]);
   }
 }
 
@@ -210,6 +213,28 @@ void ViscousSolver::sweep(int l, bool forward, bool stiff_only) {
   }
 }
 
+// Corner blocks: 2D, assembled rows, stiff faces marked, 2 ghost layers on
+// the fine level, no periodic side (the mod-3 colours must not wrap).
+bool ViscousSolver::corners_on() const {
+  const Grid& g = lv_[0].g;
+  bool periodic = false;
+  for (int a = 0; a < g.dim; ++a) periodic = periodic || (!dom_.drum && dom_.side[a][0] == Side::periodic);
+  return opt_.corner_sweeps > 0 && opt_.assembled && opt_.stiff_sweeps > 0 && opt_.stiff_levels > 0 && g.dim == 2 &&
+         g.ng[0] >= 2 && g.ng[1] >= 2 && !periodic;
+}
+
+void ViscousSolver::corner_pass(int l, bool forward) {
+  Level& L = lv_[l];
+  if (l != 0 || !corners_on()) return;
+  ScopedRegion region("viscous::corners");
+  for (int n = 0; n < 9; ++n) {
+    const int c = forward ? n : 8 - n;
+    if (L.corner_list[c].extent(0) == 0) L.corner_list[c] = View1<int>("viscous::corner_list", 0);
+    smooth_corners(L.g, L.c, L.st, L.x, L.b, L.corner_list[c], L.corner_count[c]);
+    exchange(L.x, L.g);
+  }
+}
+
 void ViscousSolver::vcycle(int l) {
   Level& L = lv_[l];
   if (l + 1 == levels()) {
@@ -225,6 +250,7 @@ void ViscousSolver::vcycle(int l) {
     ScopedRegion region("viscous::stiff");
     for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
   }
+  for (int s = 0; s < opt_.corner_sweeps; ++s) { corner_pass(l, true); corner_pass(l, false); }
   op_residual(l, L.x, L.b, L.r);
   exchange(L.r, L.g);
   Level& C = lv_[l + 1];
@@ -235,6 +261,7 @@ void ViscousSolver::vcycle(int l) {
   for (int q = 0; q < n_visits; ++q) vcycle(l + 1);
   prolong_add(t, C.x, L.c, L.x);
   exchange(L.x, L.g);
+  for (int s = 0; s < opt_.corner_sweeps; ++s) { corner_pass(l, true); corner_pass(l, false); }
   {
     ScopedRegion region("viscous::stiff");
     for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
@@ -249,6 +276,7 @@ const FaceField& ViscousSolver::precondition(const FaceField& v) {
   ScopedRegion region("viscous::vcycle");
   Level& L = lv_[0];
   L.b = v;
+  if (corners_on()) exchange(L.b, L.g);  // the corner blocks read the first ghost layer of b (only the ghosts change)
   set_zero(L.g, L.x);
   vcycle(0);
   return L.x;

@@ -59,6 +59,11 @@ struct ViscousOptions {
   int stiff_sweeps = 16;
   Real stiff_ratio = 2;
   int stiff_levels = 1;  // the finest levels that get it (coarse levels are mostly stiff faces)
+  // 2D, assembled, finest level: block Gauss-Seidel passes over the corners
+  // touching a stiff face (the four faces of a corner solved together), after
+  // the pre- and before the post-relaxation (needs the stiff marks, 2 ghost
+  // layers, no periodic side; docs/viscous.md "Cycles on the real steps").
+  int corner_sweeps = 1;
   // 1: the rows are assembled once per solve on every level (viscous_stencil.hpp)
   // and every sweep, residual and apply streams them; 0: matrix-free (the
   // stencil re-derived from act / wall / eta in every row evaluation).
@@ -113,6 +118,8 @@ class ViscousSolver {
     ViscousStencil st;  // assembled rows (ViscousOptions::assembled)
     View1<int> stiff_list[3][2];  // assembled: the stiff faces per family and colour
     int stiff_count[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+    View1<int> corner_list[9];  // corner_sweeps: the corners per colour
+    int corner_count[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
   };
   const Decomposition& dec_;
   ViscousDomain dom_;
@@ -130,6 +137,8 @@ class ViscousSolver {
   void op_residual(int l, const FaceField& x, const FaceField& b, const FaceField& r) const;
   void op_apply(int l, const FaceField& x, const FaceField& y) const;
   void sweep(int l, bool forward, bool stiff_only = false);
+  void corner_pass(int l, bool forward);
+  bool corners_on() const;
   void vcycle(int l);
   const FaceField& precondition(const FaceField& v);
   void set_dt(Real dt);

@@ -72,12 +72,14 @@ void smooth_colour_masked(const Grid& g, const ViscousCoef& c, const FaceField& 
   });
 }
 
-long mark_stiff(const Grid& g, const ViscousCoef& c, int f, Real ratio, const IntField& mask) {
+long mark_stiff(const Grid& g, const ViscousCoef& c, int f, Real ratio, const IntField& mask, int grow) {
   const ScalarField d = c.inv_diag[f];
   const IntField act = c.act[f];
   const int dim = g.dim;
   Kokkos::deep_copy(mask, 0);
-  return long(par_sum("viscous::mark_stiff", g.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+  Range3 r = g.faces(f);
+  for (int a = 0; a < dim; ++a) { r.lo[a] -= grow; r.hi[a] += grow; }
+  return long(par_sum("viscous::mark_stiff", r, KOKKOS_LAMBDA(const int i, const int j, const int k) {
     if (!act(i, j, k)) return Real(0);
     const Real dp = d(i, j, k);
     bool stiff = false;

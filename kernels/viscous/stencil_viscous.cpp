@@ -75,12 +75,14 @@ struct SmoothK {
 
 template <int D, int F>
 struct AssembleK {
-  static void run(const Grid& g, const ViscousCoef& c, const ViscousStencil& st) {
+  static void run(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, int grow) {
     const View4<Real> s = st.s[F];
     const ScalarField d = c.inv_diag[F];
     const IntField act = c.act[F];
     constexpr int ns = stencil_slots(D);
-    par_for("viscous::assemble_stencil", g.faces(F), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+    Range3 r = g.faces(F);
+    for (int a = 0; a < D; ++a) { r.lo[a] -= grow; r.hi[a] += grow; }
+    par_for("viscous::assemble_stencil", r, KOKKOS_LAMBDA(const int i, const int j, const int k) {
       Real S[ns];
       if (act(i, j, k)) {
         assemble_row(c, F, i, j, k, S);
@@ -151,8 +153,8 @@ ViscousStencil allocate_stencil(const Grid& g) {
   return st;
 }
 
-void assemble_stencil(const Grid& g, const ViscousCoef& c, const ViscousStencil& st) {
-  for (int f = 0; f < g.dim; ++f) dispatch<AssembleK>(g.dim, f, g, c, st);
+void assemble_stencil(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, int grow) {
+  for (int f = 0; f < g.dim; ++f) dispatch<AssembleK>(g.dim, f, g, c, st, grow);
 }
 
 void apply(const Grid& g, const ViscousStencil& st, const FaceField& x, const FaceField& y) {

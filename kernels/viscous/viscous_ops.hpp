@@ -52,7 +52,9 @@ void smooth_colour_masked(const Grid& g, const ViscousCoef& c, const FaceField& 
 // mask = 1 on the active faces of family f whose diagonal differs from an
 // active same-family neighbour's (along any axis) by more than a factor
 // ratio; returns the local count. Needs inv_diag (compute_inv_diag).
-long mark_stiff(const Grid& g, const ViscousCoef& c, int f, Real ratio, const IntField& mask);
+// grow: also the first `grow` ghost layers (the corner blocks read them; needs
+// ng >= grow + 1).
+long mark_stiff(const Grid& g, const ViscousCoef& c, int f, Real ratio, const IntField& mask, int grow = 0);
 
 void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceField& r, const ViscousCoef& coarse,
                        const FaceField& b);
@@ -64,7 +66,7 @@ void coarsen_coefficients(const Transfer& t, const ViscousCoef& fine, const Visc
 // assemble_stencil fills st and c.inv_diag on the faces of g from c (its
 // inv_dt included); the rest equal the matrix-free launches to round-off.
 ViscousStencil allocate_stencil(const Grid& g);
-void assemble_stencil(const Grid& g, const ViscousCoef& c, const ViscousStencil& st);
+void assemble_stencil(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, int grow = 0);
 void apply(const Grid& g, const ViscousStencil& st, const FaceField& x, const FaceField& y);
 void residual(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x, const FaceField& b,
               const FaceField& r);
@@ -77,6 +79,14 @@ void smooth_colour_masked(const Grid& g, const ViscousCoef& c, const ViscousSten
 // index order; list is reallocated, same label, when shorter than the
 // count); returns the count.
 int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<int>& list);
+// 2D corner blocks (block_viscous.cpp): the corners of colour (gi mod 3) +
+// 3 (gj mod 3) touching a stiff face with a face of this block (seam corners
+// on both blocks, computed alike), and one block Gauss-Seidel pass over them
+// (the four faces at each corner solved together). Needs ng >= 2, rows and
+// stiff marks on the first ghost layer (grow = 1 above).
+int list_corners(const Grid& g, const IntField* stiff, int colour, View1<int>& list);
+void smooth_corners(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
+                    const FaceField& b, const View1<int>& list, int count);
 // One Gauss-Seidel update of the first `count` faces of list (one colour).
 void smooth_list(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                  const FaceField& b, int f, const View1<int>& list, int count);

@@ -51,6 +51,7 @@ viscous::ViscousOptions env_options() {
   o.guess = ienv("V_GUESS", o.guess);
   o.flexible = ienv("V_FLEXIBLE", o.flexible);
   o.trace = ienv("V_TRACE", o.trace);
+  o.corner_sweeps = ienv("V_CORNER", o.corner_sweeps);
   return o;
 }
 // Connected pieces (face neighbours, 2D/3D) of the cells with eta > eta_min:
