@@ -46,11 +46,14 @@ int run_kernels(bool json, const std::string& filter, int cells) {
         continue;
       const double gbps = r.bytes / r.seconds / 1e9;
       if (rank != 0) continue;
+      const auto it = drum::perf::kernel_notes().find(r.kernel);
+      const std::string note = it == drum::perf::kernel_notes().end() ? std::string() : it->second;
       if (json)
         std::printf("{\"kernel\": \"%s\", \"cells\": %ld, \"seconds\": %.6e, \"bytes\": %.6e, \"gbps\": %.3f, "
-                    "\"stream_gbps\": %.3f, \"fraction\": %.3f, \"backend\": \"%s\", \"kokkos\": \"%s\"}\n",
+                    "\"stream_gbps\": %.3f, \"fraction\": %.3f, \"backend\": \"%s\", \"kokkos\": \"%s\"%s%s%s}\n",
                     r.kernel.c_str(), r.cells, r.seconds, r.bytes, gbps, stream, gbps / stream,
-                    drum::backend_name().c_str(), drum::kokkos_version().c_str());
+                    drum::backend_name().c_str(), drum::kokkos_version().c_str(), note.empty() ? "" : ", \"note\": \"",
+                    note.c_str(), note.empty() ? "" : "\"");
       else
         std::printf("%-32s %10ld cells %10.3e s %8.2f GB/s  %5.1f %% of STREAM\n", r.kernel.c_str(), r.cells,
                     r.seconds, gbps, 100 * gbps / stream);

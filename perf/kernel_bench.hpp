@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,13 @@ struct KernelResult {
   double seconds = 0;  // median of several fenced runs
   double bytes = 0;    // compulsory memory traffic of one run
 };
+
+// Why a kernel line sits where it does (compute bound, flops per cell), by
+// kernel name; drum_perf --json prints it as "note".
+inline std::map<std::string, std::string>& kernel_notes() {
+  static std::map<std::string, std::string> notes;
+  return notes;
+}
 
 using KernelBench = std::function<std::vector<KernelResult>(const BenchContext&)>;
 
