@@ -6,6 +6,8 @@
 // perfect, as for a STREAM-like kernel):
 //   reconstruct_plic  read alpha, write m (d components) and a
 //   advect_sweep      read alpha, cc, u, m (d components), a; write alpha'
+// Both are compute bound, far from STREAM (docs/vof.md "Kernel lines"): the
+// json note of each line says why, with its flops per mixed cell.
 #include <cmath>
 
 #include "core/fields.hpp"
@@ -40,6 +42,17 @@ std::vector<perf::KernelResult> bench_vof(const perf::BenchContext& ctx) {
     Range3 r = g.cells();
     r.lo[0] -= 1;
     r.hi[0] += 1;
+    auto& notes = perf::kernel_notes();
+    notes["vof::reconstruct_plic_2d"] =
+        "compute bound: ELVIRA (6 candidate lines, each a 3x3 misfit of 9 closed-form fractions) and the LVIRA "
+        "golden-section polish (~17 more misfits): ~6e3 flops per mixed cell against 32 compulsory bytes per cell";
+    notes["vof::reconstruct_plic_3d"] =
+        "compute bound: mixed Youngs-centred (~3e2 flops), and where its 3-cell columns are not complete the 3D LVIRA "
+        "Gauss-Newton polish (4 to 19 misfits of 26 closed-form cube fractions, ~1e4 flops) per mixed cell, "
+        "against 40 compulsory bytes per cell";
+    notes["vof::advect_sweep" + sfx] =
+        "two face fluxes per cell, each a slab fraction (closed-form sub-box volume, ~1e2 flops) where the donor "
+        "is mixed; pure cells are a few loads: bound by the mixed cells' flops and the branches, not by bandwidth";
     const double s_rec = perf::time_median([&] { vof::reconstruct_plic(g, r, alpha, plic); });
     out.push_back({"vof::reconstruct_plic" + sfx, cells, s_rec, w * cells * (dim + 2)});
     vof::SweepFields sf;
