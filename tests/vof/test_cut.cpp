@@ -109,10 +109,12 @@ TEST_CASE("Open-polygon VoF conserves mass and species and stays bounded over 10
 }
 
 TEST_CASE("VoF through cut cells gives the same field on 1 and N ranks", "[vof][mpi]") {
+  const bool open_poly = GENERATE(false, true);  // rectangle and open-polygon PLIC
+  INFO("open polygon " << open_poly);
   ScalarField a_n, a_1;
   Decomposition *dn = nullptr, *d1 = nullptr;
-  run_cut(32, 100, MPI_COMM_WORLD, &a_n, &dn);
-  run_cut(32, 100, MPI_COMM_SELF, &a_1, &d1);
+  run_cut(32, 100, MPI_COMM_WORLD, &a_n, &dn, open_poly);
+  run_cut(32, 100, MPI_COMM_SELF, &a_1, &d1, open_poly);
   const Grid& g = dn->local_grid();
   const Grid& g1 = d1->local_grid();
   auto h_n = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a_n);
