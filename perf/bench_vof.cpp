@@ -42,19 +42,17 @@ std::vector<perf::KernelResult> bench_vof(const perf::BenchContext& ctx) {
     Range3 r = g.cells();
     r.lo[0] -= 1;
     r.hi[0] += 1;
-    auto& notes = perf::kernel_notes();
-    notes["vof::reconstruct_plic_2d"] =
+    const std::string rec_note = dim == 2 ?
         "compute bound: ELVIRA (6 candidate lines, each a 3x3 misfit of 9 closed-form fractions) and the LVIRA "
-        "golden-section polish (~17 more misfits): ~6e3 flops per mixed cell against 32 compulsory bytes per cell";
-    notes["vof::reconstruct_plic_3d"] =
+        "golden-section polish (~17 more misfits): ~6e3 flops per mixed cell against 32 compulsory bytes per cell" :
         "compute bound: mixed Youngs-centred (~3e2 flops), and where its 3-cell columns are not complete the 3D LVIRA "
         "Gauss-Newton polish (4 to 19 misfits of 26 closed-form cube fractions, ~1e4 flops) per mixed cell, "
         "against 40 compulsory bytes per cell";
-    notes["vof::advect_sweep" + sfx] =
+    const std::string sweep_note =
         "two face fluxes per cell, each a slab fraction (closed-form sub-box volume, ~1e2 flops) where the donor "
         "is mixed; pure cells are a few loads: bound by the mixed cells' flops and the branches, not by bandwidth";
     const double s_rec = perf::time_median([&] { vof::reconstruct_plic(g, r, alpha, plic); });
-    out.push_back({"vof::reconstruct_plic" + sfx, cells, s_rec, w * cells * (dim + 2)});
+    out.push_back({"vof::reconstruct_plic" + sfx, cells, s_rec, w * cells * (dim + 2), rec_note});
     vof::SweepFields sf;
     sf.alpha = alpha;
     sf.alpha_new = an;
@@ -62,7 +60,7 @@ std::vector<perf::KernelResult> bench_vof(const perf::BenchContext& ctx) {
     sf.u = u[0];
     const Real dt = Real(0.4) * h;  // |u| dt / h = 0.4 (bounded regime)
     const double s_sweep = perf::time_median([&] { vof::advect_sweep(g, vof::BoxMetric{}, plic, sf, 0, dt); });
-    out.push_back({"vof::advect_sweep" + sfx, cells, s_sweep, w * cells * (dim + 5)});
+    out.push_back({"vof::advect_sweep" + sfx, cells, s_sweep, w * cells * (dim + 5), sweep_note});
   }
   return out;
 }

@@ -46,8 +46,7 @@ int run_kernels(bool json, const std::string& filter, int cells) {
         continue;
       const double gbps = r.bytes / r.seconds / 1e9;
       if (rank != 0) continue;
-      const auto it = drum::perf::kernel_notes().find(r.kernel);
-      const std::string note = it == drum::perf::kernel_notes().end() ? std::string() : it->second;
+      const std::string& note = r.note;
       if (json)
         std::printf("{\"kernel\": \"%s\", \"cells\": %ld, \"seconds\": %.6e, \"bytes\": %.6e, \"gbps\": %.3f, "
                     "\"stream_gbps\": %.3f, \"fraction\": %.3f, \"backend\": \"%s\", \"kokkos\": \"%s\"%s%s%s}\n",

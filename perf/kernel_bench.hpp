@@ -23,7 +23,6 @@
 
 #include <algorithm>
 #include <functional>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,14 +39,8 @@ struct KernelResult {
   long cells = 0;
   double seconds = 0;  // median of several fenced runs
   double bytes = 0;    // compulsory memory traffic of one run
+  std::string note = {};  // why the line sits where it does (drum_perf --json "note"); empty: none
 };
-
-// Why a kernel line sits where it does (compute bound, flops per cell), by
-// kernel name; drum_perf --json prints it as "note".
-inline std::map<std::string, std::string>& kernel_notes() {
-  static std::map<std::string, std::string> notes;
-  return notes;
-}
 
 using KernelBench = std::function<std::vector<KernelResult>(const BenchContext&)>;
 

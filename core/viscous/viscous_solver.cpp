@@ -229,7 +229,6 @@ void ViscousSolver::corner_pass(int l, bool forward) {
   ScopedRegion region("viscous::corners");
   for (int n = 0; n < 9; ++n) {
     const int c = forward ? n : 8 - n;
-    if (L.corner_list[c].extent(0) == 0) L.corner_list[c] = View1<int>("viscous::corner_list", 0);
     smooth_corners(L.g, L.c, L.st, L.x, L.b, L.corner_list[c], L.corner_count[c]);
     exchange(L.x, L.g);
   }

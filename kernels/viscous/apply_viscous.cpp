@@ -77,8 +77,7 @@ long mark_stiff(const Grid& g, const ViscousCoef& c, int f, Real ratio, const In
   const IntField act = c.act[f];
   const int dim = g.dim;
   Kokkos::deep_copy(mask, 0);
-  Range3 r = g.faces(f);
-  for (int a = 0; a < dim; ++a) { r.lo[a] -= grow; r.hi[a] += grow; }
+  const Range3 r = g.faces(f).grown(grow, {{1, 1, dim == 3 ? 1 : 0}});
   return long(par_sum("viscous::mark_stiff", r, KOKKOS_LAMBDA(const int i, const int j, const int k) {
     if (!act(i, j, k)) return Real(0);
     const Real dp = d(i, j, k);

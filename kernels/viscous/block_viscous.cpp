@@ -1,5 +1,5 @@
-// Corner-block smoother of the assembled viscous rows (2D), an experiment of
-// issue 5 item 2 (docs/viscous.md, "Cycles on the real steps"): the four
+// Corner-block smoother of the assembled viscous rows (2D; the default,
+// ViscousOptions::corner_sweeps; docs/viscous.md, "Cycles on the real steps"): the four
 // faces x(i, j-1), x(i, j), y(i-1, j), y(i, j) meeting at the corner (i, j)
 // are solved together. An air face next to the bed whose only viscous
 // coupling is one shear edge (arithmetic edge mean) forms with its neighbour

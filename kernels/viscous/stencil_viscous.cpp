@@ -80,8 +80,7 @@ struct AssembleK {
     const ScalarField d = c.inv_diag[F];
     const IntField act = c.act[F];
     constexpr int ns = stencil_slots(D);
-    Range3 r = g.faces(F);
-    for (int a = 0; a < D; ++a) { r.lo[a] -= grow; r.hi[a] += grow; }
+    const Range3 r = g.faces(F).grown(grow, {{1, 1, D == 3 ? 1 : 0}});
     par_for("viscous::assemble_stencil", r, KOKKOS_LAMBDA(const int i, const int j, const int k) {
       Real S[ns];
       if (act(i, j, k)) {
