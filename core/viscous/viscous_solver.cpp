@@ -64,21 +64,22 @@ void deviation(const Grid& g, const ViscousCoef& c, const FaceField& u, const Fa
 void trace_residual(const Grid& g, const ViscousCoef& c, const IntField* stiff, const FaceField& r) {
   const auto eta = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.eta_c);
   double tot = 0, on_stiff = 0, band[4] = {0, 0, 0, 0};
-  struct Top { double v; int f, i, j; };
+  struct Top { double v; int f, i, j, k; bool stiff; };
   std::vector<Top> top;
   for (int f = 0; f < g.dim; ++f) {
     const auto rh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), r[f]);
     const auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stiff[f]);
     const Range3 fr = g.faces(f);
-    for (int j = fr.lo[1]; j < fr.hi[1]; ++j)
-      for (int i = fr.lo[0]; i < fr.hi[0]; ++i) {
-        const double v = double(rh(i, j, 0)) * rh(i, j, 0);
-        tot += v;
-        if (sh(i, j, 0)) on_stiff += v;
-        const double e = std::max(eta(i, j, 0), eta(i - (f == 0), j - (f == 1), 0));
-        band[e > 100 ? 0 : e > 1 ? 1 : e > 1e-3 ? 2 : 3] += v;
-        top.push_back({v, f, i, j});
-      }
+    for (int k = fr.lo[2]; k < fr.hi[2]; ++k)
+      for (int j = fr.lo[1]; j < fr.hi[1]; ++j)
+        for (int i = fr.lo[0]; i < fr.hi[0]; ++i) {
+          const double v = double(rh(i, j, k)) * rh(i, j, k);
+          tot += v;
+          if (sh(i, j, k)) on_stiff += v;
+          const double e = std::max(eta(i, j, k), eta(i - (f == 0), j - (f == 1), k - (f == 2)));
+          band[e > 100 ? 0 : e > 1 ? 1 : e > 1e-3 ? 2 : 3] += v;
+          top.push_back({v, f, i, j, k, sh(i, j, k) != 0});
+        }
   }
   std::partial_sort(top.begin(), top.begin() + std::min<size_t>(8, top.size()), top.end(),
                     [](const Top& a, const Top& b) { return a.v > b.v; });
@@ -86,9 +87,10 @@ void trace_residual(const Grid& g, const ViscousCoef& c, const IntField* stiff, 
                on_stiff / tot, band[0] / tot, band[1] / tot, band[2] / tot, band[3] / tot);
   for (size_t n = 0; n < std::min<size_t>(8, top.size()); ++n) {
     const Top& t = top[n];
-    std::fprintf(stderr, "viscous trace:   f %d i %d j %d share %.3f eta %.3g | %.3g\n", t.f, t.i - g.ng[0] + g.offset[0],
-                 t.j - g.ng[1] + g.offset[1], t.v / tot, double(eta(t.i, t.j, 0)),
-                 double(eta(t.i - (t.f == 0), t.j - (t.f == 1), 0)));
+    std::fprintf(stderr, "viscous trace:   f %d i %d j %d k %d%s share %.3f eta %.3g | %.3g\n", t.f,
+                 g.global_index(0, t.i), g.global_index(1, t.j), g.global_index(2, t.k), t.stiff ? " stiff" : "",
+                 t.v / tot, double(eta(t.i, t.j, t.k)),
+                 double(eta(t.i - (t.f == 0), t.j - (t.f == 1), t.k - (t.f == 2))));
   }
 }
 
@@ -189,7 +191,8 @@ void ViscousSolver::set_dt(Real dt) {
           for (int c = 0; c < 2; ++c) L.stiff_count[f][c] = list_faces(L.g, f, c, L.stiff[f], L.stiff_list[f][c]);
       }
     if (grow)
-      for (int c = 0; c < 9; ++c) L.corner_count[c] = list_corners(L.g, L.stiff, c, L.corner_list[c]);
+      for (int e = (L.g.dim == 3 ? 0 : 2); e < 3; ++e)
+        for (int c = 0; c < edge_colours(L.g.dim); ++c) L.edge_count[e][c] = list_edges(L.g, L.stiff, e, c, L.edge_list[e][c]);
   }
 }
 
@@ -213,24 +216,29 @@ void ViscousSolver::sweep(int l, bool forward, bool stiff_only) {
   }
 }
 
-// Corner blocks: 2D, assembled rows, stiff faces marked, 2 ghost layers on
-// the fine level, no periodic side (the mod-3 colours must not wrap).
+// Edge blocks: assembled rows, stiff faces marked, 2 ghost layers on the fine
+// level, no periodic side (the mod-3 colours must not wrap).
 bool ViscousSolver::corners_on() const {
   const Grid& g = lv_[0].g;
   bool periodic = false;
   for (int a = 0; a < g.dim; ++a) periodic = periodic || (!dom_.drum && dom_.side[a][0] == Side::periodic);
-  return opt_.corner_sweeps > 0 && opt_.assembled && opt_.stiff_sweeps > 0 && opt_.stiff_levels > 0 && g.dim == 2 &&
-         g.ng[0] >= 2 && g.ng[1] >= 2 && !periodic;
+  bool ghosts = true;
+  for (int a = 0; a < g.dim; ++a) ghosts = ghosts && g.ng[a] >= 2;
+  return opt_.corner_sweeps > 0 && opt_.assembled && opt_.stiff_sweeps > 0 && opt_.stiff_levels > 0 && ghosts &&
+         !periodic;
 }
 
 void ViscousSolver::corner_pass(int l, bool forward) {
   Level& L = lv_[l];
   if (l != 0 || !corners_on()) return;
   ScopedRegion region("viscous::corners");
-  for (int n = 0; n < 9; ++n) {
-    const int c = forward ? n : 8 - n;
-    smooth_corners(L.g, L.c, L.st, L.x, L.b, L.corner_list[c], L.corner_count[c]);
-    exchange(L.x, L.g);
+  const int e0 = L.g.dim == 3 ? 0 : 2, ne = 3 - e0, nc = edge_colours(L.g.dim);
+  for (int n = 0; n < ne * nc; ++n) {
+    const int m = forward ? n : ne * nc - 1 - n;
+    const int e = e0 + m / nc, c = m % nc, a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
+    smooth_edges(L.g, L.c, L.st, L.x, L.b, e, L.edge_list[e][c], L.edge_count[e][c]);
+    dec_.exchange(L.x[a], L.g, a);  // the block writes families a and b only
+    dec_.exchange(L.x[b], L.g, b);
   }
 }
 
@@ -426,7 +434,7 @@ SolveStats ViscousSolver::solve(FaceField& u, const FaceField& rhs, Real dt, Rea
   }
   st.final_residual = res / scale;
   st.converged = st.final_residual <= tol;
-  if (opt_.trace >= 2 && dec_.rank() == 0 && g.dim == 2) trace_residual(g, lv_[0].c, lv_[0].stiff, rk_);
+  if (opt_.trace >= 2 && dec_.rank() == 0) trace_residual(g, lv_[0].c, lv_[0].stiff, rk_);
   if (opt_.guess) {
     axpby(g, 1, xk_, -1, incr_);  // incr_ held the guess on entry
     dt_prev_ = dt;

@@ -59,10 +59,11 @@ struct ViscousOptions {
   int stiff_sweeps = 16;
   Real stiff_ratio = 2;
   int stiff_levels = 1;  // the finest levels that get it (coarse levels are mostly stiff faces)
-  // 2D, assembled, finest level: block Gauss-Seidel passes over the corners
-  // touching a stiff face (the four faces of a corner solved together), after
-  // the pre- and before the post-relaxation (needs the stiff marks, 2 ghost
-  // layers, no periodic side; docs/viscous.md "Cycles on the real steps").
+  // Assembled, finest level: block Gauss-Seidel passes over the edges (2D:
+  // the cell corners; 3D: the edges of all three orientations) touching a
+  // stiff face, the four faces whose shear the edge carries solved together,
+  // after the pre- and before the post-relaxation (needs the stiff marks, 2
+  // ghost layers, no periodic side; docs/viscous.md "Cycles on the real steps").
   int corner_sweeps = 1;
   // 1: the rows are assembled once per solve on every level (viscous_stencil.hpp)
   // and every sweep, residual and apply streams them; 0: matrix-free (the
@@ -118,8 +119,8 @@ class ViscousSolver {
     ViscousStencil st;  // assembled rows (ViscousOptions::assembled)
     View1<int> stiff_list[3][2];  // assembled: the stiff faces per family and colour
     int stiff_count[3][2] = {{0, 0}, {0, 0}, {0, 0}};
-    View1<int> corner_list[9];  // corner_sweeps: the corners per colour
-    int corner_count[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    View1<int> edge_list[3][18];  // corner_sweeps: the edges per orientation and colour
+    int edge_count[3][18] = {};
   };
   const Decomposition& dec_;
   ViscousDomain dom_;

@@ -1,46 +1,39 @@
-// Corner-block smoother of the assembled viscous rows (2D; the default,
-// ViscousOptions::corner_sweeps; docs/viscous.md, "Cycles on the real steps"): the four
-// faces x(i, j-1), x(i, j), y(i-1, j), y(i, j) meeting at the corner (i, j)
-// are solved together. An air face next to the bed whose only viscous
-// coupling is one shear edge (arithmetic edge mean) forms with its neighbour
-// across that corner a pair held only by d_x v + d_y u: a near-null mode of
-// the viscous part (eigenvalue ~ rho/dt against eta/h^2) that point
+// Edge-block smoother of the assembled viscous rows (the default,
+// ViscousOptions::corner_sweeps; docs/viscous.md, "Cycles on the real steps"):
+// at an edge parallel to axis e (2D: the cell corner, e = 2) with a, b the
+// other two axes (a < b), the four faces a(q - e_b), a(q), b(q - e_a), b(q)
+// that the shear s_ab = eta_e (d_b u_a + d_a u_b) on that edge couples are
+// solved together. An air face next to the bed whose only viscous coupling
+// is one shear edge (arithmetic edge mean) forms with its neighbour across
+// that edge a pair held only by d_b u_a + d_a u_b: a near-null mode of the
+// viscous part (eigenvalue ~ rho/dt against eta/h^2) that point
 // Gauss-Seidel and the coarse grids leave. The block solve removes it.
-// Colours: (gi mod 3, gj mod 3), so no block of a colour reads a face another
-// one writes (rows reach 2 faces back and 1 forward). A corner with a face on
-// two blocks is computed on both from the same (exchanged) values, as the
-// seam faces of the point sweeps are, so any rank count gives the same
-// iterates; reads reach two layers into the ghosts, rows and stiff marks one.
+// Colours: (ga mod 3) + 3 (gb mod 3) [+ 9 (ge mod 2) in 3D], global indices.
+// A row of a or b reaches 2 faces back and 1 forward in the a-b plane, and
+// along e only its own family's faces at +-1 (the cross terms have no e
+// offset), so no block of a colour reads a face another one writes. An
+// edge with a face on two blocks (a seam in the a-b plane) is computed on
+// both from the same (exchanged) values, as the seam faces of the point
+// sweeps are; along e every edge lies on one block. Any rank count gives
+// the same iterates; reads reach two layers into the ghosts of a and b,
+// rows and stiff marks one.
+#include <stdexcept>
+
 #include "core/par_for.hpp"
 #include "kernels/viscous/viscous_ops.hpp"
 
 namespace drum::viscous {
 
-int list_corners(const Grid& g, const IntField* stiff, int colour, View1<int>& list) {
-  // Corner (i, j) = lower-left corner of cell (i, j); every corner with one
-  // of its faces in this block's faces(f): i, j in [lo, hi] of the cells.
+namespace {
+
+// Edge box of orientation e: a, b from the lower cell index to one past the
+// upper one (every edge with a face of this block), e over the cells.
+void edge_box(const Grid& g, int e, int lo[3], int n[3]) {
   const Range3 cr = g.cells();
-  const int lo0 = cr.lo[0], lo1 = cr.lo[1], nx = cr.extent(0) + 1, ny = cr.extent(1) + 1;
-  const int o0 = g.offset[0] - g.ng[0], o1 = g.offset[1] - g.ng[1];
-  const IntField sx = stiff[0], sy = stiff[1];
-  const long n = long(nx) * ny;
-  auto hit = [=] KOKKOS_FUNCTION(long l, int& i, int& j) {
-    i = lo0 + int(l % nx);
-    j = lo1 + int(l / nx);
-    if (((i + o0) % 3 + 3 * ((j + o1) % 3)) != colour) return false;
-    return sx(i, j - 1, 0) || sx(i, j, 0) || sy(i - 1, j, 0) || sy(i, j, 0);
-  };
-  const long count = par_scan("viscous::count_corners", n, KOKKOS_LAMBDA(const long l, long& pos, const bool) {
-    int i, j;
-    if (hit(l, i, j)) ++pos;
-  });
-  if (long(list.extent(0)) < count) list = View1<int>(list.label(), count);
-  return int(par_scan("viscous::list_corners", n, KOKKOS_LAMBDA(const long l, long& pos, const bool final) {
-    int i, j;
-    if (!hit(l, i, j)) return;
-    if (final) list(pos) = i + (j << 16);
-    ++pos;
-  }));
+  for (int ax = 0; ax < 3; ++ax) {
+    lo[ax] = cr.lo[ax];
+    n[ax] = cr.extent(ax) + (ax != e && ax < g.dim ? 1 : 0);
+  }
 }
 
 // Solves the 4 x 4 system M d = r in place (partial pivoting); d in r.
@@ -67,35 +60,93 @@ KOKKOS_INLINE_FUNCTION void solve4(Real M[4][4], Real r[4]) {
   }
 }
 
-void smooth_corners(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
-                    const FaceField& b, const View1<int>& list, int count) {
-  if (count <= 0) return;
+// One block update per listed edge of orientation E. Members: 0 a(q - e_b),
+// 1 a(q), 2 b(q - e_a), 3 b(q); slots of viscous_stencil.hpp (row of a: the
+// b faces at p, p - e_a, p + e_b, p + e_b - e_a from base_ab; row of b: the
+// a faces at p, p - e_b, p + e_a, p + e_a - e_b from base_ba).
+template <int D, int E>
+void smooth_edges_k(const ViscousCoef& c, const ViscousStencil& st, const FaceField& x, const FaceField& b,
+                    const View1<int>& list, int count) {
+  constexpr int A = E == 0 ? 1 : 0, B = E == 2 ? 1 : 2;
+  constexpr int ai = A == 0, aj = A == 1, ak = A == 2, bi = B == 0, bj = B == 1, bk = B == 2;
+  constexpr int sab = 2 * D + 1 + 4 * (B - 1), sba = 2 * D + 1 + 4 * A;
   const FaceAccess xa = face_access(x);
-  const View4<Real> s0 = st.s[0], s1 = st.s[1];
-  const ScalarField x0 = x[0], x1 = x[1], b0 = b[0], b1 = b[1];
-  const IntField a0 = c.act[0], a1 = c.act[1];
+  const View4<Real> sa = st.s[A], sb = st.s[B];
+  const ScalarField xa_ = x[A], xb_ = x[B], ba = b[A], bb = b[B];
+  const IntField aa = c.act[A], ab = c.act[B];
   Range3 r;
   r.lo[0] = r.lo[1] = r.lo[2] = 0;
   r.hi[0] = count;
   r.hi[1] = r.hi[2] = 1;
-  (void)g;
-  par_for("viscous::smooth_corners", r, KOKKOS_LAMBDA(const int n, const int, const int) {
-    const int i = list(n) & 0xffff, j = list(n) >> 16;
-    // members: 0 x(i, j-1), 1 x(i, j), 2 y(i-1, j), 3 y(i, j); slots of viscous_stencil.hpp
-    Real res[4] = {b0(i, j - 1, 0) - stencil_row<2, 0>(s0, xa, i, j - 1, 0), b0(i, j, 0) - stencil_row<2, 0>(s0, xa, i, j, 0),
-                   b1(i - 1, j, 0) - stencil_row<2, 1>(s1, xa, i - 1, j, 0), b1(i, j, 0) - stencil_row<2, 1>(s1, xa, i, j, 0)};
-    Real M[4][4] = {{s0(i, j - 1, 0, 0), s0(i, j - 1, 0, 4), s0(i, j - 1, 0, 8), s0(i, j - 1, 0, 7)},
-                    {s0(i, j, 0, 3), s0(i, j, 0, 0), s0(i, j, 0, 6), s0(i, j, 0, 5)},
-                    {s1(i - 1, j, 0, 8), s1(i - 1, j, 0, 7), s1(i - 1, j, 0, 0), s1(i - 1, j, 0, 2)},
-                    {s1(i, j, 0, 6), s1(i, j, 0, 5), s1(i, j, 0, 1), s1(i, j, 0, 0)}};
-    const bool act[4] = {a0(i, j - 1, 0) != 0, a0(i, j, 0) != 0, a1(i - 1, j, 0) != 0, a1(i, j, 0) != 0};
+  par_for("viscous::smooth_edges", r, KOKKOS_LAMBDA(const int n, const int, const int) {
+    const int i = list(n) & 0x3ff, j = (list(n) >> 10) & 0x3ff, k = list(n) >> 20;
+    const int i0 = i - bi, j0 = j - bj, k0 = k - bk;  // q - e_b
+    const int i2 = i - ai, j2 = j - aj, k2 = k - ak;  // q - e_a
+    Real res[4] = {ba(i0, j0, k0) - stencil_row<D, A>(sa, xa, i0, j0, k0),
+                   ba(i, j, k) - stencil_row<D, A>(sa, xa, i, j, k),
+                   bb(i2, j2, k2) - stencil_row<D, B>(sb, xa, i2, j2, k2),
+                   bb(i, j, k) - stencil_row<D, B>(sb, xa, i, j, k)};
+    Real M[4][4] = {
+        {sa(i0, j0, k0, 0), sa(i0, j0, k0, 2 + 2 * B), sa(i0, j0, k0, sab + 3), sa(i0, j0, k0, sab + 2)},
+        {sa(i, j, k, 1 + 2 * B), sa(i, j, k, 0), sa(i, j, k, sab + 1), sa(i, j, k, sab)},
+        {sb(i2, j2, k2, sba + 3), sb(i2, j2, k2, sba + 2), sb(i2, j2, k2, 0), sb(i2, j2, k2, 2 + 2 * A)},
+        {sb(i, j, k, sba + 1), sb(i, j, k, sba), sb(i, j, k, 1 + 2 * A), sb(i, j, k, 0)}};
+    const bool act[4] = {aa(i0, j0, k0) != 0, aa(i, j, k) != 0, ab(i2, j2, k2) != 0, ab(i, j, k) != 0};
     for (int q = 0; q < 4; ++q) if (!act[q]) res[q] = 0;
     solve4(M, res);
-    if (act[0]) x0(i, j - 1, 0) += res[0];
-    if (act[1]) x0(i, j, 0) += res[1];
-    if (act[2]) x1(i - 1, j, 0) += res[2];
-    if (act[3]) x1(i, j, 0) += res[3];
+    if (act[0]) xa_(i0, j0, k0) += res[0];
+    if (act[1]) xa_(i, j, k) += res[1];
+    if (act[2]) xb_(i2, j2, k2) += res[2];
+    if (act[3]) xb_(i, j, k) += res[3];
   });
+}
+
+}  // namespace
+
+int edge_colours(int dim) { return dim == 3 ? 18 : 9; }
+
+int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<int>& list) {
+  if (e < 0 || e > 2 || (g.dim == 2 && e != 2)) throw std::invalid_argument("viscous: edge orientation out of range");
+  int lo[3], n[3];
+  edge_box(g, e, lo, n);
+  for (int ax = 0; ax < 3; ++ax)
+    if (lo[ax] + n[ax] + 1 > 0x3ff) throw std::invalid_argument("viscous: block too large for the edge list (1023 per axis)");
+  const int a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
+  const int oa = g.offset[a] - g.ng[a], ob = g.offset[b] - g.ng[b], oe = e < g.dim ? g.offset[e] - g.ng[e] : 0;
+  const int lo0 = lo[0], lo1 = lo[1], lo2 = lo[2], n0 = n[0], n1 = n[1];
+  const int ai = a == 0, aj = a == 1, ak = a == 2, bi = b == 0, bj = b == 1, bk = b == 2, ea = a, eb = b, ee = e;
+  const int ne = g.dim == 3 ? 2 : 1;  // 2D: one edge along e, no e colour
+  const IntField sa = stiff[a], sb = stiff[b];
+  const long total = long(n[0]) * n[1] * n[2];
+  auto hit = [=] KOKKOS_FUNCTION(long l, int& i, int& j, int& k) {
+    i = lo0 + int(l % n0);
+    j = lo1 + int((l / n0) % n1);
+    k = lo2 + int(l / (long(n0) * n1));
+    const int q[3] = {i, j, k};
+    if ((q[ea] + oa) % 3 + 3 * ((q[eb] + ob) % 3) + 9 * ((q[ee] + oe) % ne) != colour) return false;
+    return sa(i - bi, j - bj, k - bk) || sa(i, j, k) || sb(i - ai, j - aj, k - ak) || sb(i, j, k);
+  };
+  const long count = par_scan("viscous::count_edges", total, KOKKOS_LAMBDA(const long l, long& pos, const bool) {
+    int i, j, k;
+    if (hit(l, i, j, k)) ++pos;
+  });
+  if (long(list.extent(0)) < count) list = View1<int>(list.label(), count);
+  return int(par_scan("viscous::list_edges", total, KOKKOS_LAMBDA(const long l, long& pos, const bool final) {
+    int i, j, k;
+    if (!hit(l, i, j, k)) return;
+    if (final) list(pos) = i + (j << 10) + (k << 20);
+    ++pos;
+  }));
+}
+
+void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
+                  const FaceField& b, int e, const View1<int>& list, int count) {
+  if (count <= 0) return;
+  if (g.dim == 2 && e == 2) smooth_edges_k<2, 2>(c, st, x, b, list, count);
+  else if (g.dim == 3 && e == 0) smooth_edges_k<3, 0>(c, st, x, b, list, count);
+  else if (g.dim == 3 && e == 1) smooth_edges_k<3, 1>(c, st, x, b, list, count);
+  else if (g.dim == 3 && e == 2) smooth_edges_k<3, 2>(c, st, x, b, list, count);
+  else throw std::invalid_argument("viscous: edge orientation out of range");
 }
 
 }  // namespace drum::viscous

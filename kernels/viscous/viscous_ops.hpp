@@ -79,14 +79,18 @@ void smooth_colour_masked(const Grid& g, const ViscousCoef& c, const ViscousSten
 // index order; list is reallocated, same label, when shorter than the
 // count); returns the count.
 int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<int>& list);
-// 2D corner blocks (block_viscous.cpp): the corners of colour (gi mod 3) +
-// 3 (gj mod 3) touching a stiff face with a face of this block (seam corners
-// on both blocks, computed alike), and one block Gauss-Seidel pass over them
-// (the four faces at each corner solved together). Needs ng >= 2, rows and
-// stiff marks on the first ghost layer (grow = 1 above).
-int list_corners(const Grid& g, const IntField* stiff, int colour, View1<int>& list);
-void smooth_corners(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
-                    const FaceField& b, const View1<int>& list, int count);
+// Edge blocks (block_viscous.cpp; 2D: the cell corners, e = 2 only): the
+// edges parallel to axis e of colour (ga mod 3) + 3 (gb mod 3) [+ 9 (ge mod
+// 2) in 3D] (a < b the other two axes; edge_colours(dim) colours) touching a
+// stiff face with a face of this block (seam edges on both blocks, computed
+// alike), packed i + (j << 10) + (k << 20) in storage indices; and one block
+// Gauss-Seidel pass over them (the four faces a(q - e_b), a(q), b(q - e_a),
+// b(q) solved together). Needs ng >= 2, rows and stiff marks on the first
+// ghost layer (grow = 1 above).
+int edge_colours(int dim);
+int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<int>& list);
+void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
+                  const FaceField& b, int e, const View1<int>& list, int count);
 // One Gauss-Seidel update of the first `count` faces of list (one colour).
 void smooth_list(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                  const FaceField& b, int f, const View1<int>& list, int count);

@@ -1,8 +1,12 @@
-// Corner blocks (kernels/viscous/block_viscous.cpp): one block update zeroes
-// the residual of the four faces at its corner (the 4 x 4 block is read from
-// the right slots of the assembled rows), on a drum with cut faces and a
-// seeded random eta over 8 decades; the list holds the corners of one colour
-// touching a stiff face, every one of them, and nothing else.
+// Edge blocks (kernels/viscous/block_viscous.cpp; 2D: the corner blocks):
+// one block update zeroes the residual of the four faces of its edge (the
+// 4 x 4 block is read from the right slots of the assembled rows), on a drum
+// (3D: the half drum, symmetry plane and end wall) with cut faces and a
+// seeded random eta over 8 decades, for every edge orientation; the list
+// holds the edges of one colour touching a stiff face, every one of them,
+// and nothing else; a whole colour in one launch equals its blocks one after
+// the other (no block of a colour reads a face another one writes); 1, 2 and
+// 4 ranks give the same 3D solve with the edge blocks on.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -14,6 +18,108 @@ using namespace drum;
 using namespace drum::viscous;
 using namespace drum::viscous::test;
 
+namespace {
+
+struct BlockSetup {
+  ViscousCoef c;
+  ViscousStencil st;
+  FaceField x, b, r;
+  IntField stiff[3];
+};
+
+// Random rho, eta (8 decades), x and b on the drum block g; rows and stiff
+// marks on the first ghost layer, as the solver sets them.
+BlockSetup random_setup(const Grid& g, ViscousSolver& s, unsigned seed) {
+  BlockSetup S;
+  FaceField rho(g, "rho");
+  S.x = FaceField(g, "x");
+  S.b = FaceField(g, "b");
+  S.r = FaceField(g, "r");
+  ScalarField eta("eta", g.extent(0), g.extent(1), g.extent(2));
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<Real> u(-1, 1), ex(-5, 3), rr(1, 1500);
+  fill_faces(g, rho, [&](int, Real, Real, Real) { return rr(gen); });
+  fill_cells(g, eta, [&](Real, Real, Real) { return std::pow(10.0, ex(gen)); });
+  s.update(rho, eta);
+  S.c = s.coef(0);
+  S.c.inv_dt = 250;
+  fill_faces(g, S.x, [&](int, Real, Real, Real) { return u(gen); });
+  fill_faces(g, S.b, [&](int, Real, Real, Real) { return 1e3 * u(gen); });
+  S.st = allocate_stencil(g);
+  assemble_stencil(g, S.c, S.st, 1);
+  for (int f = 0; f < g.dim; ++f) {
+    S.stiff[f] = IntField("stiff", g.face_extent(f, 0), g.face_extent(f, 1), g.face_extent(f, 2));
+    mark_stiff(g, S.c, f, 2, S.stiff[f], 1);
+  }
+  return S;
+}
+
+FaceField copy_faces(const Grid& g, const FaceField& x) {
+  FaceField y(g, "copy");
+  for (int f = 0; f < g.dim; ++f) Kokkos::deep_copy(y[f], x[f]);
+  return y;
+}
+
+// Edges of orientation e: every listed one alone zeroes its four residuals
+// (every `stride`-th tested), the lists match a host count, and colour
+// `batch` in one launch equals its blocks one by one. Returns the edges tested.
+int check_orientation(const Grid& g, BlockSetup& S, int e, int stride, int batch) {
+  const int a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
+  int da[3] = {0, 0, 0}, db[3] = {0, 0, 0};
+  da[a] = 1;
+  db[b] = 1;
+  auto act_a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.c.act[a]);
+  auto act_b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.c.act[b]);
+  auto st_a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.stiff[a]);
+  auto st_b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.stiff[b]);
+  const Range3 cr = g.cells();
+  int tested = 0, seen = 0;
+  for (int colour = 0; colour < edge_colours(g.dim); ++colour) {
+    View1<int> list("list", 0);
+    const int n = list_edges(g, S.stiff, e, colour, list);
+    auto list_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list);
+    int expect = 0;
+    for (int k = cr.lo[2]; k < cr.hi[2] + (e != 2 && g.dim == 3); ++k)
+      for (int j = cr.lo[1]; j < cr.hi[1] + (e != 1); ++j)
+        for (int i = cr.lo[0]; i < cr.hi[0] + (e != 0); ++i) {
+          const int q[3] = {i - cr.lo[0], j - cr.lo[1], k - cr.lo[2]};
+          const int col = q[a] % 3 + 3 * (q[b] % 3) + (g.dim == 3 ? 9 * (q[e] % 2) : 0);
+          if (col == colour && (st_a(i - db[0], j - db[1], k - db[2]) || st_a(i, j, k) ||
+                                st_b(i - da[0], j - da[1], k - da[2]) || st_b(i, j, k)))
+            ++expect;
+        }
+    CHECK(n == expect);
+    FaceField seq = copy_faces(g, S.x);
+    for (int m = 0; m < n; ++m) {
+      View1<int> one("one", 1);
+      Kokkos::deep_copy(one, list_h(m));
+      if (colour == batch) smooth_edges(g, S.c, S.st, seq, S.b, e, one, 1);
+      if (seen++ % stride != 0) continue;
+      const int i = list_h(m) & 0x3ff, j = (list_h(m) >> 10) & 0x3ff, k = list_h(m) >> 20;
+      FaceField xc = copy_faces(g, S.x);
+      smooth_edges(g, S.c, S.st, xc, S.b, e, one, 1);
+      residual(g, S.c, S.st, xc, S.b, S.r);
+      auto ra = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.r[a]);
+      auto rb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.r[b]);
+      const int p0[3] = {i - db[0], j - db[1], k - db[2]}, p2[3] = {i - da[0], j - da[1], k - da[2]};
+      const Real scale = 1e3;
+      if (act_a(p0[0], p0[1], p0[2])) CHECK(std::fabs(ra(p0[0], p0[1], p0[2])) <= 1e-9 * scale);
+      if (act_a(i, j, k)) CHECK(std::fabs(ra(i, j, k)) <= 1e-9 * scale);
+      if (act_b(p2[0], p2[1], p2[2])) CHECK(std::fabs(rb(p2[0], p2[1], p2[2])) <= 1e-9 * scale);
+      if (act_b(i, j, k)) CHECK(std::fabs(rb(i, j, k)) <= 1e-9 * scale);
+      ++tested;
+    }
+    if (colour != batch) continue;
+    REQUIRE(n > 1);
+    FaceField all = copy_faces(g, S.x);
+    smooth_edges(g, S.c, S.st, all, S.b, e, list, n);
+    CHECK(max_face_diff(g, all, seq).first == 0);
+  }
+  return tested;
+}
+
+}  // namespace
+
 TEST_CASE("viscous: a corner block zeroes the residual of its four faces", "[viscous][unit]") {
   const int N = 16;
   const Real R = 0.5;
@@ -22,57 +128,90 @@ TEST_CASE("viscous: a corner block zeroes the residual of its four faces", "[vis
   const Grid& g = dec.local_grid();
   REQUIRE(g.ng[0] >= 2);
   ViscousSolver s(dec, drum_domain(R, 0));
-  FaceField rho(g, "rho"), x(g, "x"), b(g, "b"), r(g, "r");
+  BlockSetup S = random_setup(g, s, 21u);
+  CHECK(check_orientation(g, S, 2, 1, 4) > 20);
+}
+
+TEST_CASE("viscous: an edge block zeroes the residual of its four faces (3D, each orientation)", "[viscous][unit]") {
+  const int N = 12;
+  const Real R = 0.5;
+  auto dec = drum_decomposition(MPI_COMM_SELF, 3, N, R, 6);
+  const Grid& g = dec->local_grid();
+  REQUIRE(g.ng[2] >= 2);
+  ViscousSolver s(*dec, drum_domain(R, 0));
+  BlockSetup S = random_setup(g, s, 33u);
+  for (int e = 0; e < 3; ++e) {
+    INFO("orientation " << e);
+    CHECK(check_orientation(g, S, e, 7, 13) > 20);
+  }
+}
+
+namespace {
+
+// One implicit step of the flat santos bed (3D half drum, N cells across,
+// N / 2 in z) on dec; u returns the solution.
+SolveStats edge_bed_step(const Decomposition& dec, int corner_sweeps, FaceField& u) {
+  BedProblem p;
+  const Grid& g = dec.local_grid();
+  ViscousOptions opt;
+  opt.corner_sweeps = corner_sweeps;
+  ViscousSolver s(dec, drum_domain(p.R, p.omega), opt);
+  FaceField rho_f(g, "rho_f"), rhs(g, "rhs");
   ScalarField eta("eta", g.extent(0), g.extent(1), g.extent(2));
-  std::mt19937 gen(21u);
-  std::uniform_real_distribution<Real> u(-1, 1), ex(-5, 3), rr(1, 1500);
-  fill_faces(g, rho, [&](int, Real, Real, Real) { return rr(gen); });
-  fill_cells(g, eta, [&](Real, Real, Real) { return std::pow(10.0, ex(gen)); });
-  s.update(rho, eta);
-  ViscousCoef c = s.coef(0);
-  c.inv_dt = 250;
-  fill_faces(g, x, [&](int, Real, Real, Real) { return u(gen); });
-  fill_faces(g, b, [&](int, Real, Real, Real) { return 1e3 * u(gen); });
-  const ViscousStencil st = allocate_stencil(g);
-  assemble_stencil(g, c, st, 1);
-  IntField stiff[3];
-  for (int f = 0; f < 2; ++f) {
-    stiff[f] = IntField("stiff", g.face_extent(f, 0), g.face_extent(f, 1), g.face_extent(f, 2));
-    mark_stiff(g, c, f, 2, stiff[f], 1);
+  bed_coefficients(g, p, rho_f, eta);
+  s.update(rho_f, eta);
+  bed_step_fields(g, p, u, rhs);
+  return s.solve(u, rhs, p.dt, 1e-8, 40);
+}
+
+// max |a - b| over the owned faces of the parallel field a against the
+// single-block b, and max |b| (global).
+std::pair<Real, Real> rank_diff(const Decomposition& par, const FaceField& a, const Grid& gs, const FaceField& b) {
+  const Grid& gp = par.local_grid();
+  Real diff = 0, scale = 0;
+  for (int f = 0; f < gp.dim; ++f) {
+    auto ah = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a[f]);
+    auto bh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b[f]);
+    const Range3 r = gp.faces(f);
+    for (int k = r.lo[2]; k < r.hi[2]; ++k)
+      for (int j = r.lo[1]; j < r.hi[1]; ++j)
+        for (int i = r.lo[0]; i < r.hi[0]; ++i) {
+          const Real v = bh(gp.global_index(0, i) + gs.ng[0], gp.global_index(1, j) + gs.ng[1],
+                            gp.global_index(2, k) + gs.ng[2]);
+          diff = std::max(diff, std::fabs(ah(i, j, k) - v));
+          scale = std::max(scale, std::fabs(v));
+        }
   }
-  auto act0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.act[0]);
-  auto act1 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.act[1]);
-  auto s0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stiff[0]);
-  auto s1 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stiff[1]);
-  const int lo = g.ng[0];
-  int tested = 0;
-  for (int colour = 0; colour < 9; ++colour) {
-    View1<int> list("list", 0);
-    const int n = list_corners(g, stiff, colour, list);
-    auto list_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list);
-    int expect = 0;
-    for (int j = lo; j <= lo + N; ++j)
-      for (int i = lo; i <= lo + N; ++i)
-        if ((i - lo) % 3 + 3 * ((j - lo) % 3) == colour && (s0(i, j - 1, 0) || s0(i, j, 0) || s1(i - 1, j, 0) || s1(i, j, 0)))
-          ++expect;
-    CHECK(n == expect);
-    for (int m = 0; m < n; ++m) {  // each corner alone: the block solve is exact on its four faces
-      const int i = list_h(m) & 0xffff, j = list_h(m) >> 16;
-      FaceField xc(g, "xc");
-      for (int f = 0; f < 2; ++f) Kokkos::deep_copy(xc[f], x[f]);
-      View1<int> one("one", 1);
-      Kokkos::deep_copy(one, list_h(m));
-      smooth_corners(g, c, st, xc, b, one, 1);
-      residual(g, c, st, xc, b, r);
-      auto r0 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), r[0]);
-      auto r1 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), r[1]);
-      const Real scale = 1e3;
-      const Real res[4] = {r0(i, j - 1, 0), r0(i, j, 0), r1(i - 1, j, 0), r1(i, j, 0)};
-      const bool on[4] = {act0(i, j - 1, 0) != 0, act0(i, j, 0) != 0, act1(i - 1, j, 0) != 0, act1(i, j, 0) != 0};
-      for (int q = 0; q < 4; ++q)
-        if (on[q]) CHECK(std::fabs(res[q]) <= 1e-9 * scale);
-      ++tested;
-    }
+  return {par.max(diff), par.max(scale)};
+}
+
+}  // namespace
+
+TEST_CASE("viscous: 3D solve with edge blocks: any rank count gives the same iterates", "[viscous][mpi]") {
+  const int N = 24;
+  const Real R = BedProblem{}.R;
+  auto ser = drum_decomposition(MPI_COMM_SELF, 3, N, R, N / 2);
+  FaceField us(ser->local_grid(), "u_ser"), u0(ser->local_grid(), "u_off");
+  const SolveStats ss = edge_bed_step(*ser, 1, us);
+  const SolveStats s0 = edge_bed_step(*ser, 0, u0);
+  REQUIRE(ss.converged);
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  // The default split, and one with a seam across z (the edges along x and y
+  // meet it, the symmetry plane and the end wall lie on different blocks).
+  for (const Int3 dims : {Int3{{0, 0, 0}}, Int3{{size / 2 > 1 ? 2 : 1, 1, size > 1 ? 2 : 1}}}) {
+    auto par = drum_decomposition(MPI_COMM_WORLD, 3, N, R, N / 2, dims);
+    FaceField up(par->local_grid(), "u_par");
+    const SolveStats sp = edge_bed_step(*par, 1, up);
+    REQUIRE(sp.iterations == ss.iterations);
+    const auto d = rank_diff(*par, up, ser->local_grid(), us);
+    const auto d0 = rank_diff(*par, up, ser->local_grid(), u0);  // the blocks are on: other iterates than without
+    if (par->rank() == 0)
+      std::printf("viscous edge blocks 3D N=%d ranks=%d dims %d %d %d: %d cycles (%d without), max |u_par - u_ser| = "
+                  "%.3e, against no blocks %.3e (max |u| %.3e)\n",
+                  N, par->size(), par->dims()[0], par->dims()[1], par->dims()[2], sp.iterations, s0.iterations,
+                  d.first, d0.first, d.second);
+    CHECK(d.first <= 1e-12 * d.second);
+    CHECK(d0.first > 1e3 * d.first);
   }
-  CHECK(tested > 20);
 }
