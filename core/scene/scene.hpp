@@ -77,6 +77,14 @@ struct Scene {
     Real viscous_tol = 1e-8;  // relative residual
     int picard = 0;           // extra Picard passes on the lagged viscosity
     std::string emptied_pressure = "keep";  // p^n of cells the VoF emptied: keep, reset, air or scale (docs/stepper.md)
+    // The solvers' own defaults (test_scene_solver_keys checks they agree
+    // with StepperOptions and viscous::ViscousOptions); docs/viscous.md.
+    int poisson_max_iterations = 200;
+    int viscous_max_cycles = 100;
+    int viscous_sweeps = 4;        // pre- and post-smoothing sweeps of the viscous V-cycle
+    int viscous_block_sweeps = 1;  // corner (2D) / edge (3D) block passes at stiff faces
+    int viscous_stiff_sweeps = 16; // extra sweeps on the stiff faces
+    int viscous_restart = 30;      // GMRES restart length
   } solver;
 
   struct Output {

@@ -68,6 +68,14 @@ void visit_scene_keys(S& s, F&& f) {
   f("solver", "picard", s.solver.picard, opt, "extra Picard passes per step");
   f("solver", "emptied_pressure", s.solver.emptied_pressure, opt,
     "p^n of cells the VoF step emptied: keep, reset (0), air (air at rest) or scale");
+  f("solver", "poisson_max_iterations", s.solver.poisson_max_iterations, opt,
+    "most MG-CG iterations of the pressure solve");
+  f("solver", "viscous_max_cycles", s.solver.viscous_max_cycles, opt, "most preconditioned cycles of the viscous solve");
+  f("solver", "viscous_sweeps", s.solver.viscous_sweeps, opt, "pre- and post-smoothing sweeps of the viscous V-cycle");
+  f("solver", "viscous_block_sweeps", s.solver.viscous_block_sweeps, opt,
+    "corner (2D) / edge (3D) block passes at stiff faces, 0 = off");
+  f("solver", "viscous_stiff_sweeps", s.solver.viscous_stiff_sweeps, opt, "extra sweeps on the stiff faces, 0 = off");
+  f("solver", "viscous_restart", s.solver.viscous_restart, opt, "GMRES restart length of the viscous solve");
   f("output", "snapshot_interval", s.output.snapshot_interval, opt, "simulated seconds between snapshots");
   f("output", "checkpoint_interval", s.output.checkpoint_interval, opt,
     "simulated seconds between checkpoints");

@@ -39,6 +39,10 @@ void require_open(const std::string& key, Real v, Real lo, Real hi) {
 void require_positive(const std::string& key, Real v) {
   if (!(v > 0)) fail(key, v, "must be > 0");
 }
+// An integer count in [lo, hi] (closed).
+void require_range(const std::string& key, int v, int lo, int hi) {
+  if (v < lo || v > hi) fail(key, v, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
 
 void check_finite(const Scene& s) {
   visit_scene_keys(s, [](const char* section, const char* key, const auto& member, Need, const char*) {
@@ -131,7 +135,13 @@ void check_numerics(const Scene& s) {
   require_positive("time.dt_max", t.dt_max);
   require_open("solver.poisson_tol", s.solver.poisson_tol, 0, 1);
   require_open("solver.viscous_tol", s.solver.viscous_tol, 0, 1);
-  if (s.solver.picard < 0 || s.solver.picard > 100) fail("solver.picard", s.solver.picard, "must be in [0, 100]");
+  require_range("solver.picard", s.solver.picard, 0, 100);
+  require_range("solver.poisson_max_iterations", s.solver.poisson_max_iterations, 1, 100000);
+  require_range("solver.viscous_max_cycles", s.solver.viscous_max_cycles, 1, 100000);
+  require_range("solver.viscous_sweeps", s.solver.viscous_sweeps, 1, 100);
+  require_range("solver.viscous_block_sweeps", s.solver.viscous_block_sweeps, 0, 100);
+  require_range("solver.viscous_stiff_sweeps", s.solver.viscous_stiff_sweeps, 0, 1000);
+  require_range("solver.viscous_restart", s.solver.viscous_restart, 1, 1000);
   require_positive("output.snapshot_interval", s.output.snapshot_interval);
   require_positive("output.checkpoint_interval", s.output.checkpoint_interval);
   require_positive("output.picture_interval", s.output.picture_interval);

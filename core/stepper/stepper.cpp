@@ -34,6 +34,12 @@ StepperOptions stepper_options(const Scene& scene) {
   o.start_rotating = scene.init.motion == "solid-body";
   o.picard = scene.solver.picard;
   o.emptied_pressure = emptied_mode(scene.solver.emptied_pressure);
+  o.poisson_max_iterations = scene.solver.poisson_max_iterations;
+  o.viscous_max_cycles = scene.solver.viscous_max_cycles;
+  o.viscous.pre_sweeps = o.viscous.post_sweeps = scene.solver.viscous_sweeps;
+  o.viscous.corner_sweeps = scene.solver.viscous_block_sweeps;
+  o.viscous.stiff_sweeps = scene.solver.viscous_stiff_sweeps;
+  o.viscous.restart = scene.solver.viscous_restart;
   return o;
 }
 
@@ -61,7 +67,7 @@ Stepper::Stepper(DrumSetup& s, const Scene& scene)
 namespace {
 
 vof::VofAdvector make_vof(const DrumSetup& s) {
-  return s.box ? vof::VofAdvector(*s.dec) : vof::VofAdvector(*s.dec, s.geom.kappa, s.geom.aperture);
+  return s.box ? vof::VofAdvector(*s.dec) : vof::VofAdvector(*s.dec, s.geom);  // LOCAL VOF4 EXPERIMENT
 }
 
 // The viscous solve is for w, which vanishes on every no-slip wall: its

@@ -160,6 +160,10 @@ TEST_CASE("every bad value is an InputError naming its key", "[scene][unit]") {
       {"time.dt_max", "0", "> 0"},              {"time.revs", "-1", "> 0"},
       {"time.revs", "0", "> 0"},                {"solver.poisson_tol", "-1e-8", "(0, 1)"},
       {"solver.viscous_tol", "1", "(0, 1)"},    {"solver.picard", "-1", "[0, 100]"},
+      {"solver.picard", "101", "[0, 100]"},      {"solver.viscous_sweeps", "0", "[1, 100]"},
+      {"solver.viscous_block_sweeps", "-1", "[0, 100]"}, {"solver.viscous_restart", "0", "[1, 1000]"},
+      {"solver.viscous_max_cycles", "0", "[1, 100000]"}, {"solver.poisson_max_iterations", "-5", "[1, 100000]"},
+      {"solver.viscous_stiff_sweeps", "-1", "[0, 1000]"},
       {"output.snapshot_interval", "0", "> 0"}, {"name", "a b", "letters"},
       {"description", "two\nlines", "one line"},
   };

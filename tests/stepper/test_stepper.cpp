@@ -166,3 +166,34 @@ TEST_CASE("stepper: Picard passes on the lagged viscosity contract", "[stepper][
   CHECK(change[0] > 1e-6);
   CHECK(change[1] < 0.75 * change[0]);
 }
+
+TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults and reach them", "[stepper][unit]") {
+  // The scene holds copies of the solver defaults (scene.hpp stays free of
+  // the solver headers); this is where a changed default must show.
+  const StepperOptions so{};
+  const viscous::ViscousOptions vo{};
+  const StepperOptions d = stepper_options(santos_2d(32, 1.45, 0.314));
+  CHECK(d.poisson_max_iterations == so.poisson_max_iterations);
+  CHECK(d.viscous_max_cycles == so.viscous_max_cycles);
+  CHECK(d.viscous.pre_sweeps == vo.pre_sweeps);
+  CHECK(d.viscous.post_sweeps == vo.post_sweeps);
+  CHECK(d.viscous.corner_sweeps == vo.corner_sweeps);
+  CHECK(d.viscous.stiff_sweeps == vo.stiff_sweeps);
+  CHECK(d.viscous.restart == vo.restart);
+
+  const std::vector<SceneOverride> o = {{"grid.cells", "32"},
+                            {"solver.poisson_max_iterations", "77"},
+                            {"solver.viscous_max_cycles", "9"},
+                            {"solver.viscous_sweeps", "3"},
+                            {"solver.viscous_block_sweeps", "0"},
+                            {"solver.viscous_stiff_sweeps", "5"},
+                            {"solver.viscous_restart", "12"}};
+  const StepperOptions s = stepper_options(load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR)));
+  CHECK(s.poisson_max_iterations == 77);
+  CHECK(s.viscous_max_cycles == 9);
+  CHECK(s.viscous.pre_sweeps == 3);
+  CHECK(s.viscous.post_sweeps == 3);
+  CHECK(s.viscous.corner_sweeps == 0);
+  CHECK(s.viscous.stiff_sweeps == 5);
+  CHECK(s.viscous.restart == 12);
+}
