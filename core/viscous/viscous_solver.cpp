@@ -242,22 +242,41 @@ void ViscousSolver::corner_pass(int l, bool forward) {
   }
 }
 
+// The local relaxation around the coarse correction of level l (stiff
+// sweeps, then the edge blocks before it; the reverse after it).
+void ViscousSolver::local_relaxation(int l, bool pre) {
+  const int n_stiff = l < opt_.stiff_levels ? opt_.stiff_sweeps : 0;
+  auto stiff = [&] {
+    ScopedRegion region("viscous::stiff");
+    for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
+  };
+  if (pre) stiff();
+  for (int s = 0; s < opt_.corner_sweeps; ++s) { corner_pass(l, true); corner_pass(l, false); }
+  if (!pre) stiff();
+}
+
 void ViscousSolver::vcycle(int l) {
   Level& L = lv_[l];
   if (l + 1 == levels()) {
     ScopedRegion region("viscous::coarsest");
-    for (int s = 0; s < opt_.coarse_sweeps; ++s) { sweep(l, true); sweep(l, false); }
+    if (l > 0) {
+      for (int s = 0; s < opt_.coarse_sweeps; ++s) { sweep(l, true); sweep(l, false); }
+      return;
+    }
+    // One level (no block coarsens, e.g. an odd cell count along z: the 3D
+    // santos half drum): the coarse sweeps split round the local relaxation
+    // of the finest level, a V-cycle with no coarse correction.
+    const int half = opt_.coarse_sweeps / 2;
+    for (int s = 0; s < half; ++s) { sweep(l, true); sweep(l, false); }
+    local_relaxation(l, true);
+    local_relaxation(l, false);
+    for (int s = half; s < opt_.coarse_sweeps; ++s) { sweep(l, true); sweep(l, false); }
     return;
   }
-  const int n_stiff = l < opt_.stiff_levels ? opt_.stiff_sweeps : 0;
   const int n_pre = l > 0 && opt_.coarse_pre_sweeps >= 0 ? opt_.coarse_pre_sweeps : opt_.pre_sweeps;
   const int n_post = l > 0 && opt_.coarse_post_sweeps >= 0 ? opt_.coarse_post_sweeps : opt_.post_sweeps;
   for (int s = 0; s < n_pre; ++s) sweep(l, true);
-  {
-    ScopedRegion region("viscous::stiff");
-    for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
-  }
-  for (int s = 0; s < opt_.corner_sweeps; ++s) { corner_pass(l, true); corner_pass(l, false); }
+  local_relaxation(l, true);
   op_residual(l, L.x, L.b, L.r);
   exchange(L.r, L.g);
   Level& C = lv_[l + 1];
@@ -268,11 +287,7 @@ void ViscousSolver::vcycle(int l) {
   for (int q = 0; q < n_visits; ++q) vcycle(l + 1);
   prolong_add(t, C.x, L.c, L.x);
   exchange(L.x, L.g);
-  for (int s = 0; s < opt_.corner_sweeps; ++s) { corner_pass(l, true); corner_pass(l, false); }
-  {
-    ScopedRegion region("viscous::stiff");
-    for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
-  }
+  local_relaxation(l, false);
   for (int s = 0; s < n_post; ++s) sweep(l, false);
 }
 

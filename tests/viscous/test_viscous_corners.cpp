@@ -187,31 +187,36 @@ std::pair<Real, Real> rank_diff(const Decomposition& par, const FaceField& a, co
 
 }  // namespace
 
-TEST_CASE("viscous: 3D solve with edge blocks: any rank count gives the same iterates", "[viscous][mpi]") {
+TEST_CASE("viscous: 3D solve with edge blocks: any rank count gives the same iterates",
+          "[viscous][mpi][viscous-edges]") {
   const int N = 24;
   const Real R = BedProblem{}.R;
-  auto ser = drum_decomposition(MPI_COMM_SELF, 3, N, R, N / 2);
-  FaceField us(ser->local_grid(), "u_ser"), u0(ser->local_grid(), "u_off");
-  const SolveStats ss = edge_bed_step(*ser, 1, us);
-  const SolveStats s0 = edge_bed_step(*ser, 0, u0);
-  REQUIRE(ss.converged);
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  // The default split, and one with a seam across z (the edges along x and y
-  // meet it, the symmetry plane and the end wall lie on different blocks).
-  for (const Int3 dims : {Int3{{0, 0, 0}}, Int3{{size / 2 > 1 ? 2 : 1, 1, size > 1 ? 2 : 1}}}) {
-    auto par = drum_decomposition(MPI_COMM_WORLD, 3, N, R, N / 2, dims);
-    FaceField up(par->local_grid(), "u_par");
-    const SolveStats sp = edge_bed_step(*par, 1, up);
-    REQUIRE(sp.iterations == ss.iterations);
-    const auto d = rank_diff(*par, up, ser->local_grid(), us);
-    const auto d0 = rank_diff(*par, up, ser->local_grid(), u0);  // the blocks are on: other iterates than without
-    if (par->rank() == 0)
-      std::printf("viscous edge blocks 3D N=%d ranks=%d dims %d %d %d: %d cycles (%d without), max |u_par - u_ser| = "
-                  "%.3e, against no blocks %.3e (max |u| %.3e)\n",
-                  N, par->size(), par->dims()[0], par->dims()[1], par->dims()[2], sp.iterations, s0.iterations,
-                  d.first, d0.first, d.second);
-    CHECK(d.first <= 1e-12 * d.second);
-    CHECK(d0.first > 1e3 * d.first);
+  // nz = 12: two levels; nz = 13 (odd, as the santos half drums): one level,
+  // the blocks inside the coarse sweeps.
+  for (const int nz : {12, 13}) {
+    auto ser = drum_decomposition(MPI_COMM_SELF, 3, N, R, nz);
+    FaceField us(ser->local_grid(), "u_ser"), u0(ser->local_grid(), "u_off");
+    const SolveStats ss = edge_bed_step(*ser, 1, us);
+    const SolveStats s0 = edge_bed_step(*ser, 0, u0);
+    REQUIRE(ss.converged);
+    // The default split, and one with a seam across z (the edges along x and
+    // y meet it; the symmetry plane and the end wall lie on different blocks).
+    for (const Int3 dims : {Int3{{0, 0, 0}}, Int3{{size / 2 > 1 ? 2 : 1, 1, size > 1 ? 2 : 1}}}) {
+      auto par = drum_decomposition(MPI_COMM_WORLD, 3, N, R, nz, dims);
+      FaceField up(par->local_grid(), "u_par");
+      const SolveStats sp = edge_bed_step(*par, 1, up);
+      REQUIRE(sp.iterations == ss.iterations);
+      const auto d = rank_diff(*par, up, ser->local_grid(), us);
+      const auto d0 = rank_diff(*par, up, ser->local_grid(), u0);  // the blocks are on: other iterates than without
+      if (par->rank() == 0)
+        std::printf("viscous edge blocks 3D N=%d nz=%d ranks=%d dims %d %d %d: %d cycles (%d without), max |u_par - "
+                    "u_ser| = %.3e, against no blocks %.3e (max |u| %.3e)\n",
+                    N, nz, par->size(), par->dims()[0], par->dims()[1], par->dims()[2], sp.iterations,
+                    s0.iterations, d.first, d0.first, d.second);
+      CHECK(d.first <= 1e-12 * d.second);
+      CHECK(d0.first > 1e3 * d.first);
+    }
   }
 }
