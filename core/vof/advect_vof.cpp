@@ -34,6 +34,7 @@ VofAdvector::VofAdvector(const Decomposition& dec, const ScalarField& kappa, con
 VofAdvector::VofAdvector(const Decomposition& dec, const CutCellGeometry& geo, VofOptions opt)
     : VofAdvector(dec, geo.kappa, geo.aperture, opt) {
   met_.open_poly = opt.open_polygon;
+  met_.wall_fit = opt.wall_fit;
   met_.wall = geo.metric;
   for (int a = 0; a < 3; ++a) met_.goff[a] = g_.offset[a] - g_.ng[a];
 }

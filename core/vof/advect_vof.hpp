@@ -30,6 +30,11 @@ struct VofOptions {
   // near the wall in the open polygon of each cut cell, one plane per merge
   // group (docs/vof.md "Cut cells"); false: the whole rectangular cell.
   bool open_polygon = true;
+  // Open polygon, 2D: each group's normal fitted to the block's open regions
+  // (exact for any line, but it lays a phase the neighbours do not hold
+  // along the wall, where the wall drags it on: docs/vof.md); false: the
+  // scheme's normal with the walls' 90 degree contact angle.
+  bool wall_fit = false;
 };
 
 // Height (and myc_elvira) normals read 7-cell columns around the donor cells (one layer

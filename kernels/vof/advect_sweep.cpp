@@ -33,7 +33,10 @@ KOKKOS_INLINE_FUNCTION void face_flux(const Metric& met, const ScalarField& u, c
       // like the plane was solved (cut_plic_point.hpp), so a line that is
       // exact in the cell gives the exact granular part of the slab.
       Poly P;
-      if (met.open_poly && cut_region(met, di, dj, dk, P)) {
+      if (met.open_poly && m[0] == 0 && m[1] == 0 && m[2] == 0) {
+        g = c;  // an unresolved group (cut_plic_point.hpp): a uniform mixture
+        done = true;
+      } else if (met.open_poly && cut_region(met, di, dj, dk, P)) {
         Real gran, open;
         poly_slab<D>(P, m, pa(di, dj, dk), axis, up ? s : -s, up, gran, open);
         if (open > 0) { g = gran / open; done = true; }
@@ -50,7 +53,12 @@ KOKKOS_INLINE_FUNCTION void face_flux(const Metric& met, const ScalarField& u, c
     g = kmath::clamp(g, kmath::max(Real(0), 1 - (1 - c) * R), kmath::min(Real(1), c * R));
   }
   F = g * Q;
-  if (q.size() > 0) Fq = c > kPureEps ? (q(di, dj, dk) / c) * F : Real(0);
+  // Species with the grains: c_d F, c_d = q / alpha of the donor. A donor
+  // with alpha <= eps gives F = alpha Q (g = c above), so its species share
+  // is q Q: leaving it out kept its species while its grains left, and the
+  // few round-off grains then held q >> alpha (species drift 1.5e-12 over
+  // the 1000-step open-polygon cut-cell run; 3e-15 so).
+  if (q.size() > 0) Fq = c > kPureEps ? (q(di, dj, dk) / c) * F : q(di, dj, dk) * Q;
 }
 
 template <int D, class Metric>

@@ -7,12 +7,14 @@
 // (o_m the member's offset from the master, V_m and P_m its open region,
 // open_polygon_point.hpp; uncut members use the rectangle formulas). With
 // uniform group alpha or exact per-cell fractions of a plane, the plane comes
-// out exact. Normal, 2D: the scheme's normal and the ELVIRA candidates of the
-// master's block are ranked by the misfit of the block cells that are not in
-// any group (their fractions in their own open regions against alpha; closed
-// cells and other groups hold no fraction of their own), then Gauss-Newton
-// on the angle from the best of them drives that misfit to zero for a line
-// (a direction scan only where it stays large). 3D: mixed Youngs-centred of the master's block.
+// out exact. Normal (default, 2D and 3D): the scheme's normal of the master's
+// block, closed cells holding the mean of their open neighbours (90 degree
+// contact angle). With CutMetric::wall_fit (2D): the scheme's normal and the
+// ELVIRA candidates are ranked by the misfit of the block cells that are not
+// in the group (their fractions in their own open regions against alpha),
+// then Gauss-Newton on the angle from the best of them drives that misfit to
+// zero for a line (a direction scan only where it stays large). A group that
+// is a local extremum of its minority phase is carried uniform (m = 0).
 #pragma once
 
 #include "kernels/vof/normal_point.hpp"
@@ -145,7 +147,8 @@ KOKKOS_INLINE_FUNCTION void block_regions(const CutMetric& met, int mi, int mj, 
   int nm = 0;
   for (int s = 0; s < 27; ++s) nm += B.member[s] ? 1 : 0;
   B.lone_box = nm == 1 && !B.cut[c5(0, 0)];
-  build_items<D>(met, mi, mj, mk, B);
+  B.nitem = 0;
+  if (met.wall_fit) build_items<D>(met, mi, mj, mk, B);
 }
 
 // Fraction of column (p, q) (layer offset r) of the 5x5 for the master's plane.
@@ -268,16 +271,19 @@ KOKKOS_INLINE_FUNCTION Real cut_normal2(const CutBlock& B, const Real m0[3], Rea
   return cut_misfit(B, th, m, a, nullptr);
 }
 
-// Normal (scheme S as the start, see above) and plane constant of the group
-// of block B, in the master's local units, |m|_1 = 1.
+// Normal and plane constant of the group of block B, in the master's local
+// units, |m|_1 = 1. The normal: scheme S's on the block, whose closed cells
+// hold their open neighbours' mean (the 90 degree contact angle of the
+// rectangle path), or (fit, 2D) the open-region fit started from it.
 template <int D, int S>
-KOKKOS_INLINE_FUNCTION void block_plane(const CutBlock& B, Real m[3], Real& a) {
+KOKKOS_INLINE_FUNCTION void block_plane(const CutBlock& B, bool fit, Real m[3], Real& a) {
   Real mb[3];
   interface_normal<D, (S == 1 || S == 3) ? 1 : 0>(B.st, mb);
-  if (D == 2) {
+  if (D == 2 && fit) {
     cut_normal2(B, mb, m, a);
   } else {
     for (int d = 0; d < 3; ++d) m[d] = mb[d];
+    if (!(l1(m) > 0)) m[D - 1] = 1;  // a block without a gradient: any plane holds the group's volume
     a = group_alpha<D>(B, m);
   }
   const Real n1 = l1(m);
@@ -285,9 +291,32 @@ KOKKOS_INLINE_FUNCTION void block_plane(const CutBlock& B, Real m[3], Real& a) {
   a /= n1;
 }
 
+// A group whose minority phase every other open cell of the block holds
+// less of (a local extremum: a grain film in the air, an air pocket in the
+// bed) has no interface the block resolves: every plane that keeps the
+// minority out of the neighbours fits them exactly, and the fit then lays
+// it along the wall chord in a wedge that no outflow slab reaches, so it
+// never leaves (docs/vof.md "Small cut cells"). Such a group is carried as
+// a uniform mixture (m = 0, upwind fraction, like a pure cell).
+template <int D>
+KOKKOS_INLINE_FUNCTION bool unresolved_group(const CutMetric& met, int mi, int mj, int mk, const CutBlock& B,
+                                             Real ag) {
+  const bool grains = ag < Real(0.5);
+  const Real own = grains ? ag : 1 - ag;
+  const int rz = D == 3 ? 1 : 0;
+  for (int r = -rz; r <= rz; ++r)
+    for (int q = -1; q <= 1; ++q)
+      for (int p = -1; p <= 1; ++p) {
+        const int s = st_index(p, q, r);
+        if (B.member[s] || !(met.kappa(mi + p, mj + q, mk + r) > 0)) continue;
+        if ((grains ? B.st[s] : 1 - B.st[s]) >= own) return false;
+      }
+  return true;
+}
+
 // Plane (m, a) of the group whose master (or lone cell) is (i, j, k), in its
-// local units. Returns false where the cell is pure (the caller stores m = 0,
-// a = alpha). Reads the block of (i, j, k) only, so on the interior cells it
+// local units. Returns false where the cell is pure or its group unresolved
+// (unresolved_group; the caller stores m = 0, a = alpha). Reads the block of (i, j, k) only, so on the interior cells it
 // needs one valid ghost layer; slaves copy their master's plane afterwards
 // (slave_plane), once the masters' planes are halo-exchanged.
 template <int D, int S>
@@ -301,14 +330,16 @@ KOKKOS_INLINE_FUNCTION bool group_plane(const CutMetric& met, const ScalarField&
     if (!(c > kPureEpsN && c < 1 - kPureEpsN)) return false;
     block_values<D>(met, alpha, i, j, k, true, B);  // a mixed cell of a pure group (unmerged start): alone
   }
+  if (unresolved_group<D>(met, i, j, k, B, B.wa / B.wv)) return false;
   block_regions<D>(met, i, j, k, B);
-  block_plane<D, S>(B, m, a);
+  block_plane<D, S>(B, met.wall_fit, m, a);
   return true;
 }
 
 // The plane of slave (i, j, k): its master's (m, a) moved to the slave's
-// local units, or, where the master carries none (pure group), its own
-// plane as a lone cell if the slave is mixed.
+// local units; none (uniform) where the master is mixed without a plane (an
+// unresolved group); where the master is pure (a pure group, or the
+// unmerged start), its own plane as a lone cell if the slave is mixed.
 template <int D, int S>
 KOKKOS_INLINE_FUNCTION bool slave_plane(const CutMetric& met, const ScalarField& alpha, const ScalarField& pm0,
                                         const ScalarField& pm1, const ScalarField& pm2, const ScalarField& pa,
@@ -323,12 +354,14 @@ KOKKOS_INLINE_FUNCTION bool slave_plane(const CutMetric& met, const ScalarField&
     a = pa(mi, mj, mk) + m[0] * p + m[1] * q + (D == 3 ? m[2] * r : Real(0));
     return true;
   }
+  const Real cm = alpha(mi, mj, mk);
+  if (cm > kPureEpsN && cm < 1 - kPureEpsN) return false;
   const Real c = alpha(i, j, k);
   if (!(c > kPureEpsN && c < 1 - kPureEpsN)) return false;
   CutBlock B;
   block_values<D>(met, alpha, i, j, k, true, B);
   block_regions<D>(met, i, j, k, B);
-  block_plane<D, S>(B, m, a);
+  block_plane<D, S>(B, met.wall_fit, m, a);
   return true;
 }
 

@@ -39,6 +39,10 @@ struct CutMetric {
   // PLIC in the open polygon of cut cells (open_polygon_point.hpp): the
   // wall's pointwise description and the storage -> global index offsets.
   bool open_poly = false;
+  // 2D group normals fitted to the block in the open regions (exact for
+  // lines) instead of the scheme's normal with the walls' contact-angle
+  // values (VofOptions::wall_fit).
+  bool wall_fit = false;
   geom::DrumMetric wall;
   int goff[3] = {0, 0, 0};
   KOKKOS_INLINE_FUNCTION int owner_code(int i, int j, int k) const { return owner(i, j, k); }

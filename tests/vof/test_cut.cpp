@@ -22,7 +22,8 @@ struct CutRun {
   std::vector<Real> field;  // alpha in global (i, j) order, on rank 0's view of its block
 };
 
-CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposition** keep, bool open_poly = false) {
+CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposition** keep, bool open_poly = false,
+               const VofOptions& opt = {}) {
   DrumGridSpec spec;
   spec.dim = 2;
   spec.cells = cells;
@@ -42,7 +43,7 @@ CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposit
   drum_rotation_velocity(g, geo, shape, omega, u);
   dec->exchange(u);
   // open_poly: the drum default (open-polygon PLIC); else the rectangle PLIC.
-  VofAdvector vof = open_poly ? VofAdvector(*dec, geo) : VofAdvector(*dec, geo.kappa, geo.aperture);
+  VofAdvector vof = open_poly ? VofAdvector(*dec, geo, opt) : VofAdvector(*dec, geo.kappa, geo.aperture);
   vof.fill_ghosts(alpha);
   vof.fill_ghosts(c);
   CutRun r;
@@ -130,3 +131,4 @@ TEST_CASE("VoF through cut cells gives the same field on 1 and N ranks", "[vof][
   delete dn;
   delete d1;
 }
+

@@ -171,7 +171,9 @@ Real line_family(MPI_Comm comm, int hold_steps, long& checked) {
   Decomposition dec(comm, d.global);
   const Grid& g = dec.local_grid();
   const CutCellGeometry geo = build_drum_geometry(dec, d.shape);
-  VofAdvector vof(dec, geo);
+  VofOptions opt;
+  opt.wall_fit = true;  // the fitted normals are the ones exact for lines
+  VofAdvector vof(dec, geo, opt);
   const CutMetric& met = vof.cut_metric();
   ScalarField alpha = make_cell_field(g, "alpha");
   FaceField u(g, "u");  // zero: held still

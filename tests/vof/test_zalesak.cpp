@@ -54,11 +54,13 @@ TEST_CASE("converge zalesak rejects a ladder rung below 16 cells", "[vof][unit]"
 // drum_tests "[zalesak_ab]".
 TEST_CASE("converge zalesak with and without the open-polygon PLIC", "[.][zalesak_ab]") {
   for (int n : {32, 64, 128})
-    for (bool poly : {false, true}) {
+    for (int v : {0, 1, 2}) {
       vof::VofOptions opt;
-      opt.open_polygon = poly;
+      opt.open_polygon = v > 0;
+      opt.wall_fit = v == 2;
       const vof::VofCaseResult r = run_zalesak(n, MPI_COMM_WORLD, opt);
-      WARN("zalesak n " << n << (poly ? " open polygon" : " rectangle") << ": L1 " << r.row.error_l1 << ", L2 "
+      const char* name = v == 0 ? " rectangle" : v == 1 ? " open polygon" : " open polygon, fitted normals";
+      WARN("zalesak n " << n << name << ": L1 " << r.row.error_l1 << ", L2 "
                         << r.row.error_l2 << ", max " << r.row.error_max << ", drift " << r.mass_drift
                         << ", alpha in [" << r.alpha_min << ", 1 + " << r.alpha_max - 1 << "], " << r.row.wall_s << " s");
       CHECK(r.mass_drift < 1e-12);
