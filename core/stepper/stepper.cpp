@@ -66,8 +66,11 @@ Stepper::Stepper(DrumSetup& s, const Scene& scene)
 
 namespace {
 
+// Drum: PLIC planes and donor slabs in the open polygons (prisms in 3D) of
+// the cut cells (docs/vof.md "Small cut cells"); the rectangle path stays
+// reachable through the kappa/aperture constructor.
 vof::VofAdvector make_vof(const DrumSetup& s) {
-  return s.box ? vof::VofAdvector(*s.dec) : vof::VofAdvector(*s.dec, s.geom);  // LOCAL VOF4 EXPERIMENT
+  return s.box ? vof::VofAdvector(*s.dec) : vof::VofAdvector(*s.dec, s.geom);
 }
 
 // The viscous solve is for w, which vanishes on every no-slip wall: its
