@@ -66,11 +66,11 @@ Stepper::Stepper(DrumSetup& s, const Scene& scene)
 
 namespace {
 
-// Drum: PLIC planes and donor slabs in the open polygons (prisms in 3D) of
-// the cut cells (docs/vof.md "Small cut cells"); the rectangle path stays
-// reachable through the kappa/aperture constructor.
+// Drum: the rectangle PLIC. The open-polygon path (VofAdvector(dec, geom))
+// gives better default-scene results but 1 and 2 ranks differ by 1e-6 in
+// alpha after 0.3 s (docs/vof.md "Small cut cells"), so it stays opt-in.
 vof::VofAdvector make_vof(const DrumSetup& s) {
-  return s.box ? vof::VofAdvector(*s.dec) : vof::VofAdvector(*s.dec, s.geom);
+  return s.box ? vof::VofAdvector(*s.dec) : vof::VofAdvector(*s.dec, s.geom.kappa, s.geom.aperture);
 }
 
 // The viscous solve is for w, which vanishes on every no-slip wall: its
