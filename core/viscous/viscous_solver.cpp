@@ -242,17 +242,18 @@ void ViscousSolver::corner_pass(int l, bool forward) {
   }
 }
 
-// The local relaxation around the coarse correction of level l (stiff
-// sweeps, then the edge blocks before it; the reverse after it).
-void ViscousSolver::local_relaxation(int l, bool pre) {
+// The local relaxation around the coarse correction of level l: the stiff
+// sweeps, then the edge blocks before it (pre); the reverse after it. Both
+// (`both`, the one-level hierarchy): stiff sweeps, blocks, stiff sweeps.
+void ViscousSolver::local_relaxation(int l, bool pre, bool both) {
   const int n_stiff = l < opt_.stiff_levels ? opt_.stiff_sweeps : 0;
   auto stiff = [&] {
     ScopedRegion region("viscous::stiff");
     for (int s = 0; s < n_stiff; ++s) { sweep(l, true, true); sweep(l, false, true); }
   };
-  if (pre) stiff();
+  if (pre || both) stiff();
   for (int s = 0; s < opt_.corner_sweeps; ++s) { corner_pass(l, true); corner_pass(l, false); }
-  if (!pre) stiff();
+  if (!pre || both) stiff();
 }
 
 void ViscousSolver::vcycle(int l) {
@@ -265,11 +266,12 @@ void ViscousSolver::vcycle(int l) {
     }
     // One level (no block coarsens, e.g. an odd cell count along z: the 3D
     // santos half drum): the coarse sweeps split round the local relaxation
-    // of the finest level, a V-cycle with no coarse correction.
+    // of the finest level, a V-cycle with no coarse correction; one block
+    // pass between the stiff sweeps (two back to back gave the same maximum
+    // on santos 3D 24, docs/viscous.md).
     const int half = opt_.coarse_sweeps / 2;
     for (int s = 0; s < half; ++s) { sweep(l, true); sweep(l, false); }
-    local_relaxation(l, true);
-    local_relaxation(l, false);
+    local_relaxation(l, true, true);
     for (int s = half; s < opt_.coarse_sweeps; ++s) { sweep(l, true); sweep(l, false); }
     return;
   }

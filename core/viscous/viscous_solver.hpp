@@ -139,7 +139,7 @@ class ViscousSolver {
   void op_apply(int l, const FaceField& x, const FaceField& y) const;
   void sweep(int l, bool forward, bool stiff_only = false);
   void corner_pass(int l, bool forward);
-  void local_relaxation(int l, bool pre);
+  void local_relaxation(int l, bool pre, bool both = false);
   bool corners_on() const;
   void vcycle(int l);
   const FaceField& precondition(const FaceField& v);
