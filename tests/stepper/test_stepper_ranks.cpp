@@ -6,9 +6,9 @@
 // pressure hierarchy has one agglomerated level more), so the iterates
 // differ by round-off, which the iterative solves and the dynamics carry
 // on: after 100 steps at tolerances 1e-12 the 2-rank fields differ by
-// 2.8e-11 (alpha), 1.5e-10 / 2.7e-10 (u_x / u_y), 4.6e-11 (p), and a 1-rank
+// 1.3e-11 (alpha), 2.4e-11 / 2.6e-11 (u_x / u_y), 9.9e-12 (p), and a 1-rank
 // run whose alpha was changed by 1e-15 a (1 - a) at the start differs from
-// the plain one by more (6.6e-11, 3.5e-10 / 6.3e-10, 1.1e-10). The test
+// the plain one by more (1.7e-11, 3.2e-11 / 3.5e-11, 1.3e-11). The test
 // asserts exactly that comparison: the decomposition moves the result no
 // further than a round-off perturbation of the initial state (within 3x),
 // and below 1e-9; a halo or seam error would show as 1e-3 or more.
@@ -88,7 +88,7 @@ TEST_CASE("stepper: 100 (30) santos steps on 2 (4) ranks differ from 1 rank by r
     CHECK(d <= std::max(3 * r, Real(1e-13)));
   }
   // The comparison is not between two fields at rest. (Measured max |u| =
-  // 2.4 m/s, far above Omega R = 0.14 m/s: spurious air speeds next to the
+  // 3.0 m/s, far above Omega R = 0.14 m/s: spurious air speeds next to the
   // surface, an open question of the stepper, not of the decomposition;
   // docs/stepper.md.)
   Real umax = 0;
