@@ -18,6 +18,7 @@
 // the same iterates; reads reach two layers into the ghosts of a and b,
 // rows and stiff marks one.
 #include <stdexcept>
+#include <string>
 
 #include "core/par_for.hpp"
 #include "kernels/viscous/viscous_ops.hpp"
@@ -25,6 +26,11 @@
 namespace drum::viscous {
 
 namespace {
+
+// An edge's storage index packed in one int: `bits` per axis for i and j
+// (15 in 2D, where k = 0: blocks up to 32767 cells per axis; 10 in 3D, k
+// above them: 1023 x 1023 x 2047).
+constexpr int edge_bits(int dim) { return dim == 3 ? 10 : 15; }
 
 // Edge box of orientation e: a, b from the lower cell index to one past the
 // upper one (every edge with a face of this block), e over the cells.
@@ -79,7 +85,8 @@ void smooth_edges_k(const ViscousCoef& c, const ViscousStencil& st, const FaceFi
   r.hi[0] = count;
   r.hi[1] = r.hi[2] = 1;
   par_for("viscous::smooth_edges", r, KOKKOS_LAMBDA(const int n, const int, const int) {
-    const int i = list(n) & 0x3ff, j = (list(n) >> 10) & 0x3ff, k = list(n) >> 20;
+    constexpr int sh = edge_bits(D), mask = (1 << sh) - 1;
+    const int i = list(n) & mask, j = (list(n) >> sh) & mask, k = list(n) >> (2 * sh);
     const int i0 = i - bi, j0 = j - bj, k0 = k - bk;  // q - e_b
     const int i2 = i - ai, j2 = j - aj, k2 = k - ak;  // q - e_a
     Real res[4] = {ba(i0, j0, k0) - stencil_row<D, A>(sa, xa, i0, j0, k0),
@@ -109,8 +116,13 @@ int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<in
   if (e < 0 || e > 2 || (g.dim == 2 && e != 2)) throw std::invalid_argument("viscous: edge orientation out of range");
   int lo[3], n[3];
   edge_box(g, e, lo, n);
-  for (int ax = 0; ax < 3; ++ax)
-    if (lo[ax] + n[ax] + 1 > 0x3ff) throw std::invalid_argument("viscous: block too large for the edge list (1023 per axis)");
+  const int sh = edge_bits(g.dim);
+  for (int ax = 0; ax < g.dim; ++ax) {
+    const int most = ax < 2 ? (1 << sh) - 1 : (1 << (31 - 2 * sh)) - 1;
+    if (lo[ax] + n[ax] + 1 > most)
+      throw std::invalid_argument("viscous: block too large for the edge list (" + std::to_string(most) +
+                                  " cells along axis " + std::to_string(ax) + " on one rank)");
+  }
   const int a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
   const int oa = g.offset[a] - g.ng[a], ob = g.offset[b] - g.ng[b], oe = e < g.dim ? g.offset[e] - g.ng[e] : 0;
   const int lo0 = lo[0], lo1 = lo[1], lo2 = lo[2], n0 = n[0], n1 = n[1];
@@ -134,7 +146,7 @@ int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<in
   return int(par_scan("viscous::list_edges", total, KOKKOS_LAMBDA(const long l, long& pos, const bool final) {
     int i, j, k;
     if (!hit(l, i, j, k)) return;
-    if (final) list(pos) = i + (j << 10) + (k << 20);
+    if (final) list(pos) = i + (j << sh) + (k << (2 * sh));
     ++pos;
   }));
 }

@@ -9,8 +9,11 @@
 // 4 ranks give the same 3D solve with the edge blocks on.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "tests/viscous/viscous_test_util.hpp"
 
@@ -95,7 +98,8 @@ int check_orientation(const Grid& g, BlockSetup& S, int e, int stride, int batch
       Kokkos::deep_copy(one, list_h(m));
       if (colour == batch) smooth_edges(g, S.c, S.st, seq, S.b, e, one, 1);
       if (seen++ % stride != 0) continue;
-      const int i = list_h(m) & 0x3ff, j = (list_h(m) >> 10) & 0x3ff, k = list_h(m) >> 20;
+      const int sh = g.dim == 3 ? 10 : 15, mask = (1 << sh) - 1;  // block_viscous.cpp's packing
+      const int i = list_h(m) & mask, j = (list_h(m) >> sh) & mask, k = list_h(m) >> (2 * sh);
       FaceField xc = copy_faces(g, S.x);
       smooth_edges(g, S.c, S.st, xc, S.b, e, one, 1);
       residual(g, S.c, S.st, xc, S.b, S.r);
@@ -130,6 +134,30 @@ TEST_CASE("viscous: a corner block zeroes the residual of its four faces", "[vis
   ViscousSolver s(dec, drum_domain(R, 0));
   BlockSetup S = random_setup(g, s, 21u);
   CHECK(check_orientation(g, S, 2, 1, 4) > 20);
+}
+
+TEST_CASE("viscous: 2D corner lists hold blocks wider than 1023 cells", "[viscous][unit]") {
+  // A 2D block of 1500 x 4 cells (a 2D drum at N = 1500 on one rank would
+  // have this width): one stiff x face at cell 1400 gives its two corners.
+  const Grid g0 = make_global_grid(2, {{1500, 4, 1}}, 1.0 / 1500, {{0, 0, 0}});
+  Decomposition dec(MPI_COMM_SELF, g0, Int3{{0, 0, 0}});
+  const Grid& g = dec.local_grid();
+  IntField stiff[3];
+  for (int f = 0; f < 2; ++f) stiff[f] = IntField("stiff", g.face_extent(f, 0), g.face_extent(f, 1), g.face_extent(f, 2));
+  const int fi = g.cells().lo[0] + 1400, fj = g.cells().lo[1] + 1;
+  Kokkos::deep_copy(Kokkos::subview(stiff[0], fi, fj, 0), 1);
+  std::vector<std::pair<int, int>> got;
+  for (int colour = 0; colour < edge_colours(2); ++colour) {
+    View1<int> list("list", 0);
+    const int n = list_edges(g, stiff, 2, colour, list);
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list);
+    for (int m = 0; m < n; ++m) got.emplace_back(h(m) & 0x7fff, h(m) >> 15);
+  }
+  std::sort(got.begin(), got.end());
+  // x face (fi, fj) is member 0 of corner (fi, fj + 1) and member 1 of corner (fi, fj).
+  REQUIRE(got.size() == 2);
+  CHECK(got[0] == std::make_pair(fi, fj));
+  CHECK(got[1] == std::make_pair(fi, fj + 1));
 }
 
 TEST_CASE("viscous: an edge block zeroes the residual of its four faces (3D, each orientation)", "[viscous][unit]") {
