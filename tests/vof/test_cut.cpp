@@ -10,6 +10,7 @@
 #include "core/geometry/cut_cell_geometry.hpp"
 #include "core/vof/advect_vof.hpp"
 #include "core/vof/vof_setup.hpp"
+#include "tests/vof/vof_test_drum.hpp"
 
 using namespace drum;
 using namespace drum::vof;
@@ -24,15 +25,9 @@ struct CutRun {
 
 CutRun run_cut(int cells, int steps, MPI_Comm comm, ScalarField* out, Decomposition** keep, bool open_poly = false,
                const VofOptions& opt = {}) {
-  DrumGridSpec spec;
-  spec.dim = 2;
-  spec.cells = cells;
-  spec.radius = 0.1;
-  spec.shift_x = 0.37;
-  spec.shift_y = 0.21;
-  DrumShape shape;
-  const Grid global = make_drum_grid(spec, &shape);
-  auto* dec = new Decomposition(comm, global);
+  const test::TestDrum d = test::test_drum(cells);
+  const DrumShape& shape = d.shape;
+  auto* dec = new Decomposition(comm, d.global);
   const Grid& g = dec->local_grid();
   const CutCellGeometry geo = build_drum_geometry(g, shape);
   ScalarField alpha = make_cell_field(g, "alpha"), c = make_cell_field(g, "c");

@@ -13,29 +13,12 @@
 #include "core/geometry/cut_cell_geometry.hpp"
 #include "core/vof/advect_vof.hpp"
 #include "kernels/vof/cut_plic_point.hpp"
+#include "tests/vof/vof_test_drum.hpp"
 
 using namespace drum;
 using namespace drum::vof;
 
 namespace {
-
-struct Drum2 {
-  Grid global;
-  DrumShape shape;
-};
-
-Drum2 drum2(int cells, int dim = 2) {
-  DrumGridSpec spec;
-  spec.dim = dim;
-  spec.cells = cells;
-  spec.radius = 0.1;
-  spec.length = dim == 3 ? 0.05 : 0;
-  spec.shift_x = 0.37;
-  spec.shift_y = 0.21;
-  Drum2 d;
-  d.global = make_drum_grid(spec, &d.shape);
-  return d;
-}
 
 // alpha = exact fraction of the open region of each cell below the line
 // n . x <= d (x in units of h about the drum centre).
@@ -119,7 +102,7 @@ void reconstruct_cut(const Decomposition& dec, const VofAdvector& vof, const Sca
 }  // namespace
 
 TEST_CASE("open polygons of the cut cells: area against kappa, plane constants inverted", "[vof][unit]") {
-  const Drum2 d = drum2(32);
+  const test::TestDrum d = test::test_drum(32);
   const CutCellGeometry geo = build_drum_geometry(d.global, d.shape);
   const geom::DrumMetric& dm = geo.metric;
   std::mt19937 rng(7);
@@ -167,7 +150,7 @@ namespace {
 // Lines through the drum at 13 angles and 5 offsets (a line rotated and
 // translated across the cut cells): the worst segment-end distance.
 Real line_family(MPI_Comm comm, int hold_steps, long& checked) {
-  const Drum2 d = drum2(32);
+  const test::TestDrum d = test::test_drum(32);
   Decomposition dec(comm, d.global);
   const Grid& g = dec.local_grid();
   const CutCellGeometry geo = build_drum_geometry(dec, d.shape);

@@ -13,21 +13,16 @@
 #include "core/geometry/cut_cell_geometry.hpp"
 #include "core/vof/advect_vof.hpp"
 #include "core/vof/vof_setup.hpp"
+#include "tests/vof/vof_test_drum.hpp"
 
 using namespace drum;
 using namespace drum::vof;
 
 namespace {
 std::vector<double> run_noise(int mode, double eps, int steps) {
-  DrumGridSpec spec;
-  spec.dim = 2;
-  spec.cells = 48;
-  spec.radius = 0.1;
-  spec.shift_x = 0.37;
-  spec.shift_y = 0.21;
-  DrumShape shape;
-  const Grid global = make_drum_grid(spec, &shape);
-  Decomposition dec(MPI_COMM_SELF, global);
+  const test::TestDrum d = test::test_drum(48);
+  const DrumShape& shape = d.shape;
+  Decomposition dec(MPI_COMM_SELF, d.global);
   const Grid& g = dec.local_grid();
   const CutCellGeometry geo = build_drum_geometry(g, shape);
   ScalarField alpha = make_cell_field(g, "alpha");

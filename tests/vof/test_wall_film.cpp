@@ -18,6 +18,7 @@
 #include "core/geometry/cut_cell_geometry.hpp"
 #include "core/vof/advect_vof.hpp"
 #include "core/vof/vof_setup.hpp"
+#include "tests/vof/vof_test_drum.hpp"
 
 using namespace drum;
 using namespace drum::vof;
@@ -39,15 +40,9 @@ void plant(A& a_h, const O& own_h, int i, int j, Real v) {
 
 // full = false: film alpha v in an empty drum; true: air pocket 1 - v in a full one.
 FilmRun run_film(const VofOptions& opt, int steps, bool full, Real v) {
-  DrumGridSpec spec;
-  spec.dim = 2;
-  spec.cells = 32;
-  spec.radius = 0.1;
-  spec.shift_x = 0.37;
-  spec.shift_y = 0.21;
-  DrumShape shape;
-  const Grid global = make_drum_grid(spec, &shape);
-  Decomposition dec(MPI_COMM_SELF, global);
+  const test::TestDrum d = test::test_drum(32);
+  const DrumShape& shape = d.shape;
+  Decomposition dec(MPI_COMM_SELF, d.global);
   const Grid& g = dec.local_grid();
   const CutCellGeometry geo = build_drum_geometry(g, shape);
   ScalarField alpha = make_cell_field(g, "alpha");
