@@ -21,6 +21,7 @@ void validate(const DrumGridSpec& s) {
   require(s.shift_x >= 0 && s.shift_x < 1, "shift_x = " + std::to_string(s.shift_x) + ", allowed: [0, 1)");
   require(s.shift_y >= 0 && s.shift_y < 1, "shift_y = " + std::to_string(s.shift_y) + ", allowed: [0, 1)");
   require(s.ghosts >= 1, "ghosts = " + std::to_string(s.ghosts) + ", allowed: >= 1");
+  require(s.layer_multiple >= 1, "layer_multiple = " + std::to_string(s.layer_multiple) + ", allowed: >= 1");
   if (s.dim == 3)
     require(std::isfinite(s.length) && s.length > 0,
             "length = " + std::to_string(s.length) + ", allowed: > 0 in 3D");
@@ -33,7 +34,10 @@ Grid make_drum_grid(const DrumGridSpec& spec, DrumShape* shape) {
   const Real R = spec.radius;
   const Real h = 2 * R / spec.cells;
   Int3 n{{spec.cells + (spec.shift_x > 0 ? 1 : 0), spec.cells + (spec.shift_y > 0 ? 1 : 0), 1}};
-  if (spec.dim == 3) n[2] = std::max(1, int(std::lround(0.5 * spec.length / h)));
+  if (spec.dim == 3) {
+    const int q = spec.layer_multiple;
+    n[2] = q * std::max(1, int(std::lround(0.5 * spec.length / (q * h))));
+  }
   const Real3 origin{{-R - spec.shift_x * h, -R - spec.shift_y * h, 0}};
   Grid g = make_global_grid(spec.dim, n, h, origin, spec.ghosts);
   if (shape) {

@@ -6,9 +6,13 @@
 //   (y likewise), z faces at z = k h, k = 0 .. nz (3D only).
 //
 // 3D scenes simulate the half drum z in [0, W/2]: z = 0 is the symmetry plane
-// and the end wall must lie on a grid plane, so nz = max(1, round(W/2/h)) and
-// the simulated half-length is z_end = nz h (not exactly W/2 unless W/2 is a
-// multiple of h). A shifted ("off-centre") grid moves the grid lines by
+// and the end wall must lie on a grid plane, so nz = q max(1, round(W/2/(q h)))
+// and the simulated half-length is z_end = nz h (not exactly W/2 unless W/2 is
+// a multiple of q h). q = DrumGridSpec::layer_multiple: 1 keeps z_end within
+// h/2 of W/2; the scene drums use 2 (within h), so that the multigrid
+// hierarchies, which halve every axis, coarsen a half drum at all (an odd nz,
+// e.g. santos at 24 cells: 31, left the viscous solve one level,
+// docs/viscous.md). A shifted ("off-centre") grid moves the grid lines by
 // shift h against the drum, to test that nothing depends on the alignment.
 #pragma once
 
@@ -29,6 +33,7 @@ struct DrumGridSpec {
   Real length = 0;  // full W; 3D simulates W/2
   Real shift_x = 0, shift_y = 0;  // off-centre grid, fraction of h in [0, 1)
   int ghosts = 2;
+  int layer_multiple = 1;  // 3D: nz is a multiple of this (see above)
 };
 
 // Builds the global grid of the spec (throws std::invalid_argument naming the

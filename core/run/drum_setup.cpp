@@ -17,6 +17,7 @@ DrumSetup make_drum_setup(const Scene& scene, MPI_Comm comm) {
   spec.cells = scene.grid.cells;
   spec.radius = scene.drum.radius;
   spec.length = scene.drum.length;
+  spec.layer_multiple = 2;  // an even nz: the multigrid hierarchies coarsen along z (drum_grid.hpp)
   try {
     s.global = make_drum_grid(spec, &s.shape);
     s.dec = std::make_unique<Decomposition>(comm, s.global);

@@ -51,6 +51,15 @@ TEST_CASE("drum grid: box just encloses the drum, end wall on a grid plane", "[g
   REQUIRE(g3.origin[2] == 0.0);
   Grid g3t = make_drum_grid(drum_spec(3, 16, 1.0, 0.01), &shape);  // at least one layer
   REQUIRE(g3t.n_global[2] == 1);
+  // Even layers (the scene drums): W/2/h = 5.2 -> 6, 4.6 -> 4, tiny -> 2.
+  DrumGridSpec se = drum_spec(3, 16, 1.0, 1.3);
+  se.layer_multiple = 2;
+  REQUIRE(make_drum_grid(se, &shape).n_global[2] == 6);
+  REQUIRE(shape.z_end == Approx(6 * 0.125).epsilon(1e-15));
+  se.length = 1.15;
+  REQUIRE(make_drum_grid(se, &shape).n_global[2] == 4);
+  se.length = 0.01;
+  REQUIRE(make_drum_grid(se, &shape).n_global[2] == 2);
 }
 
 TEST_CASE("drum grid and geometry reject bad input with a clear error", "[geometry][unit]") {

@@ -14,7 +14,7 @@ a validation entry, not in CI.
 
 Cases (name: scene, dim, cells, end time): santos2d128 / santos2d256 (0.6 s,
 the bed's yield under its plug at 0.2 .. 0.6 s), ding2d64 / ding2d128 / ding2d256 (2.6 s,
-its start-up), santos3d16 / santos3d24 (0.7 s). --check DIR re-reads the
+its start-up), santos3d16 / santos3d24 / santos3d32 (0.7 s). --check DIR re-reads the
 steps.csv of finished runs instead of running (any folder of drum_kokkos).
 """
 import argparse
@@ -31,6 +31,7 @@ CASES = {
     "ding2d256": ("ding", 2, 256, 2.6),
     "santos3d16": ("santos", 3, 16, 0.7),
     "santos3d24": ("santos", 3, 24, 0.7),
+    "santos3d32": ("santos", 3, 32, 0.7),
 }
 
 
