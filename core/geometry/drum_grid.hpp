@@ -9,10 +9,10 @@
 // and the end wall must lie on a grid plane, so nz = q max(1, round(W/2/(q h)))
 // and the simulated half-length is z_end = nz h (not exactly W/2 unless W/2 is
 // a multiple of q h). q = DrumGridSpec::layer_multiple: 1 keeps z_end within
-// h/2 of W/2; the scene drums use 2 (within h), so that the multigrid
-// hierarchies, which halve every axis, coarsen a half drum at all (an odd nz,
-// e.g. santos at 24 cells: 31, left the viscous solve one level,
-// docs/viscous.md). A shifted ("off-centre") grid moves the grid lines by
+// h/2 of W/2; the scene drums use 2 (within h), so that the viscous
+// multigrid, which halves every axis at once, coarsens a half drum at all
+// (an odd nz, e.g. santos at 24 cells: 31, left it one level,
+// docs/viscous.md; the pressure multigrid halves the even axes only). A shifted ("off-centre") grid moves the grid lines by
 // shift h against the drum, to test that nothing depends on the alignment.
 #pragma once
 
