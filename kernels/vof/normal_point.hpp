@@ -21,6 +21,17 @@ namespace drum::vof {
 
 constexpr Real kPureEpsN = Real(1e-12);  // pure-cell threshold of the height ends
 
+// Discrete choices (a sign from two column sums, the best of several
+// candidates) must not switch on round-off: blocks that are symmetric by
+// construction (a thin streak between full rows whose cells hold 1 - 1e-16)
+// tie exactly up to the noise of their "full" cells, and a comparison
+// decided by that noise flips the normal (docs/vof.md "Rank agreement").
+// Near-ties within these margins go to the first option, so the switch lies
+// away from where the data concentrate.
+constexpr Real kTieSum = Real(1e-12);  // absolute, on sums of 3 (3D: 9) fractions
+constexpr Real kTieRel = Real(1e-10);  // relative, on misfits
+KOKKOS_INLINE_FUNCTION bool clearly_less(Real e, Real best) { return e < best * (1 - kTieRel) - Real(1e-300); }
+
 KOKKOS_INLINE_FUNCTION int st_index(int p, int q, int r) { return (p + 1) + 3 * (q + 1) + 9 * (r + 1); }
 
 // Youngs: -grad alpha by the 3^d-weighted (1-2-1 smoothed) centred difference.
@@ -58,8 +69,8 @@ KOKKOS_INLINE_FUNCTION void elvira_candidate(const Real st[27], int cand, Real m
     hx[t + 1] = st[st_index(t, -1, 0)] + st[st_index(t, 0, 0)] + st[st_index(t, 1, 0)];
     hy[t + 1] = st[st_index(-1, t, 0)] + st[st_index(0, t, 0)] + st[st_index(1, t, 0)];
   }
-  const Real sy = hy[0] >= hy[2] ? Real(1) : Real(-1);  // grains below: m_y > 0
-  const Real sx = hx[0] >= hx[2] ? Real(1) : Real(-1);  // grains on the left: m_x > 0
+  const Real sy = hy[0] >= hy[2] - kTieSum ? Real(1) : Real(-1);  // grains below: m_y > 0
+  const Real sx = hx[0] >= hx[2] - kTieSum ? Real(1) : Real(-1);  // grains on the left: m_x > 0
   const Real* h = cand < 3 ? hx : hy;
   const int kind = cand % 3;
   const Real slope = kind == 0 ? h[1] - h[0] : (kind == 1 ? Real(0.5) * (h[2] - h[0]) : h[2] - h[1]);
@@ -76,7 +87,7 @@ KOKKOS_INLINE_FUNCTION void elvira_normal(const Real st[27], Real m[3]) {
     elvira_candidate(st, cand, mc);
     const Real a = cell_alpha<2>(mc, c);
     const Real e = elvira_misfit(st, mc, a);
-    if (e < best) { best = e; m[0] = mc[0]; m[1] = mc[1]; }
+    if (clearly_less(e, best)) { best = e; m[0] = mc[0]; m[1] = mc[1]; }
   }
   // LVIRA-style polish: golden-section search of the angle around the best
   // candidate; taken only if it fits the block better (an exact line has

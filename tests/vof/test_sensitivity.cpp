@@ -2,10 +2,10 @@
 // through the cut cells (48-cell drum, rigid rotation, inclined bed): the
 // stepper's velocities differ by the solvers' summation order (~1e-12)
 // between rank counts, so this bounds how far 1 and N ranks can drift apart
-// (run_outputs asks 1e-9 after 0.3 s). Measured (docs/vof.md): rectangle
-// 1.6e-13 after 80 steps; open polygon 5.2e-8 (default normals), 1.6e-2
-// (fitted normals), which is why the open path is not the stepper default.
-// By hand: drum_tests "[vof_sensitivity]" (about 30 s).
+// (run_outputs asks 1e-9 after 0.3 s). Session 7 measured 5.2e-8 on the
+// open polygon path against 1.6e-13 on the rectangle: an ELVIRA sign flip
+// decided by the round-off of "full" cells (tests/vof/test_sensitivity_trace.cpp,
+// docs/vof.md "Rank agreement"). A few seconds.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -45,16 +45,27 @@ std::vector<double> run_noise(int mode, double eps, int steps) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), alpha);
   return std::vector<double>(h.data(), h.data() + h.size());
 }
+
+double max_diff(int mode, int steps) {
+  const auto a = run_noise(mode, 0, steps), b = run_noise(mode, 1e-13, steps);
+  double d = 0;
+  for (size_t n = 0; n < a.size(); ++n) d = std::max(d, std::fabs(a[n] - b[n]));
+  return d;
+}
 }  // namespace
 
-TEST_CASE("cut-cell VoF sensitivity to a 1e-13 velocity perturbation", "[.][vof_sensitivity]") {
-  for (int mode = 0; mode < 3; ++mode)
-    for (int steps : {20, 80}) {
-      const auto a = run_noise(mode, 0, steps), b = run_noise(mode, 1e-13, steps);
-      double d = 0;
-      for (size_t n = 0; n < a.size(); ++n) d = std::max(d, std::fabs(a[n] - b[n]));
-      const char* name = mode == 0 ? "rectangle" : mode == 1 ? "open polygon" : "open polygon, fitted normals";
-      WARN(name << ", " << steps << " steps: max |d alpha| " << d);
-      if (mode == 0) CHECK(d < 1e-11);
-    }
+// Measured: rectangle 1.6e-13, open polygon 1.6e-13 (5.2e-8 before the tie
+// margins of normal_point.hpp) after 80 steps.
+TEST_CASE("cut-cell VoF sensitivity to a 1e-13 velocity perturbation", "[vof][unit][vof_sensitivity]") {
+  for (int mode = 0; mode < 2; ++mode) {
+    const double d = max_diff(mode, 80);
+    WARN((mode == 0 ? "rectangle" : "open polygon") << ", 80 steps: max |d alpha| " << d);
+    CHECK(d < 1e-11);
+  }
+}
+
+// The fitted normals (VofOptions::wall_fit, not the default): Gauss-Newton's
+// stopping tests and the direction scan switch (9.6e-3 after 80 steps).
+TEST_CASE("cut-cell VoF sensitivity, fitted normals", "[.][vof_sensitivity_fit]") {
+  for (int steps : {20, 80}) WARN("open polygon, fitted normals, " << steps << " steps: max |d alpha| " << max_diff(2, steps));
 }
