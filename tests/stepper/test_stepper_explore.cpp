@@ -4,6 +4,7 @@
 //   build/tests/drum_tests "[.stepper-explore]"
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,12 +61,22 @@ TEST_CASE("stepper explore: santos speeds by phase", "[.stepper-explore]") {
       auto ux = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.u[0]);
       auto uy = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.u[1]);
       auto pp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.state.p);
-      for (int j = loc[2] + 3; j >= loc[2] - 3; --j) {
-        for (int i = loc[1] - 3; i <= loc[1] + 3; ++i) std::printf(" %5.3f/%4.2f", al(i, j, 0), ka(i, j, 0));
+      // The fastest air face itself: its aperture and the two cells it joins.
+      auto af = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.geom.aperture[loc[0]]);
+      const int fi = loc[1], fj = loc[2], li = loc[0] == 0 ? fi - 1 : fi, lj = loc[0] == 1 ? fj - 1 : fj;
+      std::printf("face f%d (%d,%d) aperture %.3e | lower cell kappa %.3e alpha %.3e p %.3f | upper kappa %.3e alpha %.3e p %.3f\n",
+                  loc[0], fi, fj, af(fi, fj, 0), ka(li, lj, 0), al(li, lj, 0), pp(li, lj, 0), ka(fi, fj, 0), al(fi, fj, 0),
+                  pp(fi, fj, 0));
+      // A 7 x 7 window round the face, clipped to the cells with storage.
+      const Range3 c = g.cells();
+      const int i0 = std::max(loc[1] - 3, c.lo[0] - 1), i1 = std::min(loc[1] + 3, c.hi[0]);
+      const int j0 = std::max(loc[2] - 3, c.lo[1] - 1), j1 = std::min(loc[2] + 3, c.hi[1]);
+      for (int j = j1; j >= j0; --j) {
+        for (int i = i0; i <= i1; ++i) std::printf(" %5.3f/%4.2f", al(i, j, 0), ka(i, j, 0));
         std::printf("   |");
-        for (int i = loc[1] - 3; i <= loc[1] + 3; ++i) std::printf(" %+6.3f,%+6.3f", ux(i, j, 0), uy(i, j, 0));
+        for (int i = i0; i <= i1; ++i) std::printf(" %+6.3f,%+6.3f", ux(i, j, 0), uy(i, j, 0));
         std::printf("   |");
-        for (int i = loc[1] - 3; i <= loc[1] + 3; ++i) std::printf(" %7.1f", pp(i, j, 0));
+        for (int i = i0; i <= i1; ++i) std::printf(" %7.1f", pp(i, j, 0));
         std::printf("\n");
       }
     }

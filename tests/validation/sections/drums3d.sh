@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Section "drums3d": the 3D half drums of CASES.md (santos at the rolling
-# speed, pohlman-long, pohlman-short) on a mesh ladder, full mode only: the
+# Section "drums3d": the 3D half drums of CASES.md (santos at its four
+# speeds, pohlman-long, pohlman-short) on a mesh ladder, full mode only: the
 # end-wall effect (angle on the end wall against the symmetry plane, the
 # axial surface-velocity profile). Quick and smoke calls keep a drums3d.md
 # written by an earlier full call, else write a line saying how to make it.
@@ -19,9 +19,15 @@ if [ "$MODE" != full ]; then
 fi
 # Meshes from the 2D study (REPORT.md, drums section): at 32 cells the 2D
 # angle is within ~1 degree and the surface speed within ~15% of 48 cells.
+# santos at all four speeds of the 2D section: Mellmann's regime sequence in
+# the half drum (issue 6), from 24 cells (the coarsest 2D mesh whose verdicts
+# hold at 48 cells).
 CASES="pohlman-short 4.08 --revs=3 24 32 48
 pohlman-long 4.08 --revs=3 24 32 48
-santos 1.45 --revs=3 32 48"
+santos 1.45 --revs=3 24 32 48
+santos 4.08 --revs=3 24 32
+santos 8.91 --revs=3 24 32
+santos 16.4 --revs=3 24 32"
 list="$OUT/drums3d_runs.txt" todo="$OUT/drums3d_todo.txt"
 : > "$list"
 : > "$todo"
