@@ -29,18 +29,30 @@ ViscousCoef allocate_coef(const Grid& g) {
 }
 
 // The coarse block of g (factor 2 per axis, one ghost layer), or false when
-// this block cannot be coarsened.
-bool coarsen_grid(const Grid& g, int min_coarse, Grid& c) {
+// this block cannot be coarsened. An odd count (odd = ViscousOptions::
+// odd_coarsening) coarsens to ceil(n / 2) cells on the block that ends the
+// axis when the axis ends in a no-slip box wall: the wall plane hi (index
+// units, halved here) then cuts the coarse grid's last cell, which
+// build_walls handles; the lower end (offset) stays even, so the planes at 0
+// and the block seams stay coarse grid planes. Not x and y of a drum: the
+// disc bounds them, and the default splits cut them first, where an odd
+// block that does not end the axis would stop the hierarchy on some rank
+// counts only (z, the 3D half drum's end wall, is split last).
+bool coarsen_grid(const Grid& g, const ViscousDomain& dom, int min_coarse, bool odd, Grid& c, Real3& hi) {
   c = g;
   for (int a = 0; a < g.dim; ++a) {
-    if (g.n[a] % 2 != 0 || g.offset[a] % 2 != 0 || g.n_global[a] % 2 != 0) return false;
-    if (g.n[a] / 2 < 2 || g.n_global[a] / 2 < min_coarse) return false;
-    c.n[a] = g.n[a] / 2;
+    const bool odd_end = odd && g.offset[a] + g.n[a] == g.n_global[a] && dom.side[a][1] == Side::no_slip &&
+                         !(dom.drum && a < 2);
+    if (g.offset[a] % 2 != 0 || (g.n[a] % 2 != 0 && !odd_end)) return false;
+    const int n = (g.n[a] + 1) / 2, n_global = (g.n_global[a] + 1) / 2;
+    if (n < 2 || n_global < min_coarse) return false;
+    c.n[a] = n;
     c.offset[a] = g.offset[a] / 2;
-    c.n_global[a] = g.n_global[a] / 2;
+    c.n_global[a] = n_global;
     c.ng[a] = 1;
   }
   c.h = 2 * g.h;
+  for (int a = 0; a < g.dim; ++a) hi[a] /= 2;
   return true;
 }
 
@@ -100,12 +112,15 @@ ViscousSolver::ViscousSolver(const Decomposition& dec, const ViscousDomain& dom,
     : dec_(dec), dom_(dom), opt_(opt) {
   check_domain(dom, dec);
   Grid g = dec.local_grid();
+  Real3 hi;  // the upper box planes in the level's index units
+  for (int a = 0; a < 3; ++a) hi[a] = Real(g.n_global[a]);
   for (;;) {
     Level L;
     L.g = g;
     L.c = allocate_coef(g);
-    build_walls(g, dom, L.c);
+    build_walls(g, dom, L.c, hi);
     L.c.edge_mean = opt_.edge_mean;
+    L.c.plane_shear = opt_.plane_shear;
     L.x = FaceField(g, "viscous::x");
     if (!lv_.empty()) L.b = FaceField(g, "viscous::b");  // level 0: precondition() points b at its input
     L.r = FaceField(g, "viscous::r");
@@ -116,9 +131,11 @@ ViscousSolver::ViscousSolver(const Decomposition& dec, const ViscousDomain& dom,
         for (int c = 0; c < 2; ++c) L.stiff_list[f][c] = View1<int>("viscous::stiff_list", 0);  // grown by list_faces
     lv_.push_back(L);
     Grid c;
-    const long ok = coarsen_grid(g, opt_.min_coarse, c) ? 1 : 0;
+    Real3 hi_c = hi;
+    const long ok = coarsen_grid(g, dom, opt_.min_coarse, opt_.odd_coarsening != 0, c, hi_c) ? 1 : 0;
     if (dec.min(ok) == 0) break;
     g = c;
+    hi = hi_c;
   }
   const Grid& g0 = lv_[0].g;
   urig_ = FaceField(g0, "viscous::u_rig");
@@ -282,7 +299,7 @@ void ViscousSolver::vcycle(int l) {
   op_residual(l, L.x, L.b, L.r);
   exchange(L.r, L.g);
   Level& C = lv_[l + 1];
-  const Transfer t{L.g, C.g};
+  const Transfer t{L.g, C.g, opt_.side_transfer};
   restrict_residual(t, L.c, L.r, C.c, C.b);
   set_zero(C.g, C.x);
   const int n_visits = l + 2 == levels() || l >= opt_.gamma_levels ? 1 : opt_.gamma;

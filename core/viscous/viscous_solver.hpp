@@ -12,7 +12,7 @@
 // no tolerance inside), so the one basis V suffices; FGMRES (the bases V and
 // Z = M^-1 V, twice the memory, one V-cycle less per restart cycle) is
 // ViscousOptions::flexible. Levels coarsened by 2
-// while every block allows it, coefficients rediscretised on every level
+// while every block allows it (an odd count to ceil(n / 2) at a no-slip end), coefficients rediscretised on every level
 // (rho_f and eta averaged, edge eta re-averaged, the wall distances of the
 // coarse grid itself), symmetric red-black Gauss-Seidel by face family on
 // rows assembled once per solve (ViscousOptions::assembled).
@@ -39,6 +39,21 @@ struct ViscousOptions {
   int pre_sweeps = 4, post_sweeps = 4;
   int coarse_sweeps = 40;  // symmetric sweeps on the coarsest level
   int min_coarse = 4;      // coarsest level has at least this many cells per axis
+  // 1: an odd cell count coarsens to ceil(n / 2) where the axis ends in a
+  // no-slip wall (the 3D half drum's end wall: 62 -> 31 -> 16 -> 8), the wall
+  // cutting the coarse level's last cell; 0: the hierarchy stops at the
+  // first odd count (docs/viscous.md "Session 8").
+  int odd_coarsening = 1;
+  // 1: the prolongation extrapolates across the box sides (the 3D half
+  // drum's symmetry plane and end wall: +1 across the mirror, linear to zero
+  // on the wall), restriction its transpose; 0: the coarse cells beyond a
+  // side read 0 (u at the symmetry plane prolonged at 3/4).
+  int side_transfer = 1;
+  // 1: a shear stress on a box side's plane (symmetry plane, end wall) has
+  // the cross difference 0 there (the plane's normal faces hold u' = 0);
+  // 0: the inward fallback of the curved wall, an O(h) stress error and a
+  // non-symmetric coupling of eta / h^2 all over the plane (docs/viscous.md "Session 8").
+  int plane_shear = 1;
   int restart = 30;        // GMRES restart length
   // 0: GMRES, one basis (V: restart + 1 face vectors at most) and one extra
   // V-cycle per restart cycle for x = x0 + M^-1 (V y); 1: FGMRES, the bases V

@@ -15,16 +15,16 @@ struct DomainSpec {
   int drum;
   Real R, cx, cy;
   int side[3][2];
-  int n[3];
+  Real hi[3];  // upper boundary plane per axis, global index units of the level
 };
 
-DomainSpec make_spec(const Grid& g, const ViscousDomain& dom) {
+DomainSpec make_spec(const Grid& g, const ViscousDomain& dom, const Real3& hi) {
   DomainSpec s;
   s.dim = g.dim;
   s.drum = dom.drum ? 1 : 0;
   s.R = dom.radius; s.cx = dom.cx; s.cy = dom.cy;
   for (int a = 0; a < 3; ++a) {
-    s.n[a] = g.n_global[a];
+    s.hi[a] = hi[a];
     for (int b = 0; b < 2; ++b) s.side[a][b] = int(dom.side[a][b]);
   }
   return s;
@@ -59,14 +59,22 @@ void check_domain(const ViscousDomain& dom, const Decomposition& dec) {
 }
 
 void build_walls(const Grid& g, const ViscousDomain& dom, ViscousCoef& c) {
-  const DomainSpec s = make_spec(g, dom);
+  Real3 hi;
+  for (int a = 0; a < 3; ++a) hi[a] = Real(g.n_global[a]);
+  build_walls(g, dom, c, hi);
+}
+
+void build_walls(const Grid& g, const ViscousDomain& dom, ViscousCoef& c, const Real3& hi) {
+  const DomainSpec s = make_spec(g, dom, hi);
   c.dim = g.dim;
   c.h = g.h;
   c.walls.g = g;
   c.walls.drum = s.drum;
   c.walls.R = s.R; c.walls.cx = s.cx; c.walls.cy = s.cy;
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < 3; ++a) {
+    c.walls.hi[a] = s.hi[a];
     for (int b = 0; b < 2; ++b) c.walls.side[a][b] = s.side[a][b];
+  }
   for (int f = 0; f < g.dim; ++f) {
     c.act[f] = IntField("viscous::act", g.face_extent(f, 0), g.face_extent(f, 1), g.face_extent(f, 2));
     const IntField act = c.act[f];
@@ -77,7 +85,9 @@ void build_walls(const Grid& g, const ViscousDomain& dom, ViscousCoef& c) {
       for (int a = 0; a < 3; ++a) {
         x[a] = coord(g, a, idx[a], a == f);
         const int gi = g.global_index(a, idx[a]);
-        if (a < s.dim && s.side[a][0] != 0) inside = inside && (a == f ? (gi > 0 && gi < s.n[a]) : (gi >= 0 && gi < s.n[a]));
+        // strictly inside: the face centre below the upper plane (gi + 1/2 across it)
+        const Real xa = a == f ? Real(gi) : Real(gi) + Real(0.5);
+        if (a < s.dim && s.side[a][0] != 0) inside = inside && (a == f ? gi > 0 : gi >= 0) && xa < s.hi[a];
       }
       const Real dx = x[0] - s.cx, dy = x[1] - s.cy;
       if (s.drum) inside = inside && (dx * dx + dy * dy < s.R * s.R);
@@ -91,7 +101,7 @@ void build_walls(const Grid& g, const ViscousDomain& dom, ViscousCoef& c) {
     bool inside = true;
     for (int a = 0; a < s.dim; ++a) {
       const int gi = g.global_index(a, idx[a]);
-      if (s.side[a][0] != 0) inside = inside && gi >= 0 && gi < s.n[a];
+      if (s.side[a][0] != 0) inside = inside && gi >= 0 && Real(gi) < s.hi[a];  // any part below the plane
     }
     if (s.drum) {
       const Real dx = kmath::max(kmath::fabs(g.cell_centre(0, i) - s.cx) - g.h / 2, Real(0));

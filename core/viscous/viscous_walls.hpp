@@ -45,6 +45,10 @@ void check_domain(const ViscousDomain& dom, const Decomposition& dec);
 // Allocates act and open_c of c on block g and fills them; sets c.walls
 // (the wall distances, evaluated where a stencil needs one: viscous_wall_point.hpp).
 void build_walls(const Grid& g, const ViscousDomain& dom, ViscousCoef& c);
+// The same with the upper box planes at hi (global index units of g; the
+// overload above: hi = n_global). A coarse level of an odd count has ceil(n /
+// 2) cells, so its upper no-slip plane hi = n_fine / 2 cuts its last cell.
+void build_walls(const Grid& g, const ViscousDomain& dom, ViscousCoef& c, const Real3& hi);
 
 // The rigid wall motion Omega x r on the faces of g (all stored faces).
 void rigid_motion(const Grid& g, const ViscousDomain& dom, const FaceField& u);

@@ -18,6 +18,32 @@ struct Taps {
   int n;
 };
 
+// A tap on a coarse cell (face, a == f) beyond a box side along a holds no
+// value: with `sides` it becomes its inside neighbour times g, the linear
+// extrapolation of the side's condition (Wesseling 1992, §5.3): +1 across a
+// mirror, -(beyond) / (inside) to zero on a no-slip plane, distances from
+// the plane (hi = the fine plane / 2 in coarse index units; on a grid plane
+// -1 for centres and 0 for faces). Exact for linear fields that obey the
+// side, as the fine and coarse operators are; without it the beyond cells
+// read 0, a wall halfway between the coarse centres (u at the symmetry
+// plane prolonged at 3/4). Not x, y of a drum (the disc is the wall there).
+KOKKOS_INLINE_FUNCTION void side_taps(const WallSpec& w, const Grid& cg, int a, int f, Taps& t) {
+  if (a >= cg.dim || (w.drum && a < 2) || w.side[a][0] == 0) return;
+  const Real hi = w.hi[a] / 2;
+  for (int n = 0; n < t.n; ++n) {
+    const int J = cg.global_index(a, t.idx[n]);
+    const Real x = a == f ? Real(J) : Real(J) + Real(0.5);
+    if (a != f && J < 0) {  // the lower side's ghost, centre -1/2
+      t.w[n] *= w.side[a][0] == 2 ? Real(1) : Real(-1);
+      t.idx[n] += 1;
+    } else if (x >= hi && x - 1 < hi) {  // beyond the upper side, its inside neighbour below
+      const Real g = w.side[a][1] == 2 ? Real(1) : -(x - hi) / (hi - (x - 1));
+      t.w[n] *= g;
+      t.idx[n] -= 1;
+    }
+  }
+}
+
 KOKKOS_INLINE_FUNCTION Taps prolong_taps(const Grid& fg, const Grid& cg, int a, int f, int i) {
   Taps t;
   const int gi = fg.offset[a] + i - fg.ng[a];
@@ -34,37 +60,64 @@ KOKKOS_INLINE_FUNCTION Taps prolong_taps(const Grid& fg, const Grid& cg, int a, 
   return t;
 }
 
+// The taps along every axis (2D: k alone), the sides' extrapolation with `sides`.
+KOKKOS_INLINE_FUNCTION void face_taps(const Grid& fg, const Grid& cg, const WallSpec& w, bool sides, int f, int i,
+                                      int j, int k, Taps* t) {
+  const int idx[3] = {i, j, k};
+  for (int a = 0; a < 3; ++a) {
+    if (a < fg.dim) {
+      t[a] = prolong_taps(fg, cg, a, f, idx[a]);
+      if (sides) side_taps(w, cg, a, f, t[a]);
+    } else {
+      t[a].n = 1; t[a].idx[0] = k; t[a].w[0] = 1;
+    }
+  }
+}
+
+// The weight with which coarse storage index C enters the taps t.
+KOKKOS_INLINE_FUNCTION Real tap_weight(const Taps& t, int C) {
+  Real s = 0;
+  for (int n = 0; n < t.n; ++n) s += t.idx[n] == C ? t.w[n] : Real(0);
+  return s;
+}
+
 }  // namespace
 
 void prolong_add(const Transfer& t, const FaceField& x_coarse, const ViscousCoef& fine, const FaceField& x_fine) {
   const Grid fg = t.fine, cg = t.coarse;
+  const WallSpec w = fine.walls;
+  const bool sides = t.side_taps != 0;
   for (int f = 0; f < fg.dim; ++f) {
     const ScalarField xc = x_coarse[f], xf = x_fine[f];
     const IntField act = fine.act[f];
     par_for("viscous::prolong_add", fg.faces(f), KOKKOS_LAMBDA(const int i, const int j, const int k) {
       if (!act(i, j, k)) return;
-      const Taps ti = prolong_taps(fg, cg, 0, f, i), tj = prolong_taps(fg, cg, 1, f, j);
-      Taps tk;
-      if (fg.dim == 3) tk = prolong_taps(fg, cg, 2, f, k);
-      else { tk.n = 1; tk.idx[0] = k; tk.w[0] = 1; }
+      Taps tp[3];
+      face_taps(fg, cg, w, sides, f, i, j, k, tp);
       Real s = 0;
-      for (int c = 0; c < tk.n; ++c)
-        for (int b = 0; b < tj.n; ++b)
-          for (int a = 0; a < ti.n; ++a)
-            s += ti.w[a] * tj.w[b] * tk.w[c] * xc(ti.idx[a], tj.idx[b], tk.idx[c]);
+      for (int c = 0; c < tp[2].n; ++c)
+        for (int b = 0; b < tp[1].n; ++b)
+          for (int a = 0; a < tp[0].n; ++a)
+            s += tp[0].w[a] * tp[1].w[b] * tp[2].w[c] * xc(tp[0].idx[a], tp[1].idx[b], tp[2].idx[c]);
       xf(i, j, k) += s;
     });
   }
 }
 
+// The transpose of prolong_add / 2^dim: every active fine face in the window
+// of the coarse face (offsets -1 .. 2 across, -1 .. 1 along f) adds its
+// residual times the weight with which it reads this coarse face.
 void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceField& r, const ViscousCoef& coarse,
                        const FaceField& b) {
   const Grid fg = t.fine, cg = t.coarse;
+  const WallSpec w = fine.walls;
+  const bool sides = t.side_taps != 0;
   const int dim = fg.dim;
   const Real norm = dim == 3 ? Real(0.125) : Real(0.25);
   for (int f = 0; f < dim; ++f) {
     const ScalarField rf = r[f], bc = b[f];
     const IntField act = coarse.act[f], act_f = fine.act[f];
+    const int ni = act_f.extent_int(0), nj = act_f.extent_int(1), nk = act_f.extent_int(2);
     par_for("viscous::restrict_residual", cg.faces(f), KOKKOS_LAMBDA(const int I, const int J, const int K) {
       if (!act(I, J, K)) { bc(I, J, K) = 0; return; }
       const int C[3] = {I, J, K};
@@ -78,14 +131,12 @@ void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceFie
       for (int c = lo[2]; c <= hi[2]; ++c)
         for (int bb = lo[1]; bb <= hi[1]; ++bb)
           for (int a = lo[0]; a <= hi[0]; ++a) {
-            const int o[3] = {a, bb, c};
-            Real w = 1;
-            for (int d = 0; d < dim; ++d) {
-              if (d == f) w *= o[d] == 0 ? Real(1) : Real(0.5);
-              else w *= (o[d] == 0 || o[d] == 1) ? Real(0.75) : Real(0.25);
-            }
             const int i = base[0] + a, j = base[1] + bb, k = base[2] + c;
-            if (act_f(i, j, k)) s += w * rf(i, j, k);
+            // ceil(n / 2) coarse cells: the last one's window may end past the fine storage
+            if (i >= ni || j >= nj || k >= nk || !act_f(i, j, k)) continue;
+            Taps tp[3];
+            face_taps(fg, cg, w, sides, f, i, j, k, tp);
+            s += tap_weight(tp[0], I) * tap_weight(tp[1], J) * tap_weight(tp[2], K) * rf(i, j, k);
           }
       bc(I, J, K) = norm * s;
     });

@@ -35,9 +35,14 @@ inline FaceAccess face_access(const FaceField& x) {
   return a;
 }
 
-// Fine/coarse pair: factor 2 along every axis < dim.
+// Fine/coarse pair: factor 2 along every axis < dim (the last coarse cell
+// of an odd count half outside). side_taps: the prolongation extrapolates
+// across the box sides (mirror, no-slip plane; transfer_viscous.cpp) instead
+// of reading the coarse cells beyond them as 0; restrict_residual stays its
+// transpose.
 struct Transfer {
   Grid fine, coarse;
+  int side_taps = 0;
 };
 
 void compute_edge_viscosity(const Grid& g, const ViscousCoef& c);

@@ -51,6 +51,7 @@ struct ViscousCoef {
   ScalarField inv_diag[3];  // 1 / diagonal of A (0 on inactive faces)
   int edge_mean = 1;         // 1 arithmetic (default), 0 harmonic
   Real cross_theta_min = 0;  // floor of theta in the cross differences (see shear_stress)
+  int plane_shear = 1;       // 1: no inward fallback on a box side's plane (on_box_side)
 };
 
 KOKKOS_FORCEINLINE_FUNCTION void shift(int a, int s, int& i, int& j, int& k) {
@@ -82,6 +83,8 @@ KOKKOS_FORCEINLINE_FUNCTION Real face_diff(const ViscousCoef& c, const X& x, int
 // wall, the cross difference is taken on the next edge inward (constant
 // extrapolation over h: an O(h) stress error, like the one-sided closure;
 // dropping it would be an O(1) stress error and a first-order solution).
+// Not on a box side's plane (the symmetry plane, the end wall): the faces
+// there hold u'_a = 0 along the plane, so d_f u_a = 0 there exactly.
 template <class X>
 KOKKOS_FORCEINLINE_FUNCTION Real shear_stress(const ViscousCoef& c, const X& x, int f, int a, int i, int j, int k,
                                          int inward) {
@@ -90,7 +93,8 @@ KOKKOS_FORCEINLINE_FUNCTION Real shear_stress(const ViscousCoef& c, const X& x, 
   int im = i, jm = j, km = k;
   shift(f, -1, im, jm, km);
   Real cross;
-  if (c.act[a](i, j, k) == 0 && c.act[a](im, jm, km) == 0) {
+  const int q[3] = {i, j, k};
+  if (c.act[a](i, j, k) == 0 && c.act[a](im, jm, km) == 0 && !(c.plane_shear && on_box_side(c.walls, a, q[a]))) {
     int ii = i, jj = j, kk = k;
     shift(a, inward, ii, jj, kk);
     cross = face_diff(c, x, a, f, ii, jj, kk, c.cross_theta_min);

@@ -68,7 +68,9 @@ KOKKOS_FORCEINLINE_FUNCTION void add_shear(const ViscousCoef& c, int f, int a, i
   else { S[0] += w * wp; S[1 + 2 * a] += w * wm; }
   int fi = qi, fj = qj, fk = qk;  // edge of the cross difference d_f u_a
   shift(f, -1, fi, fj, fk);
-  const bool fallback = c.act[a](qi, qj, qk) == 0 && c.act[a](fi, fj, fk) == 0;
+  const int q[3] = {qi, qj, qk};
+  const bool fallback = c.act[a](qi, qj, qk) == 0 && c.act[a](fi, fj, fk) == 0 &&
+                        !(c.plane_shear && on_box_side(c.walls, a, q[a]));
   // The cross difference uses faces a at (e, e - e_f) with e = q, or e = q +
   // inward e_a in the fallback: e = p (slots +0, +1) or p + e_a (+2, +3).
   const bool at_upper = upper != fallback;

@@ -5,7 +5,11 @@
 //   theta(f, p, d), d = 2a (towards -a) or 2a + 1 (towards +a): the distance
 //   from the centre of face p (family f) to the boundary along axis a in
 //   units of h; 1 = the regular neighbour, 1/2 = a no-slip box side on the
-//   grid plane, -1 = a free-slip/symmetry side (mirror), and for the drum
+//   grid plane, hi - x_p for the upper no-slip side at hi (a coarse level of
+//   an odd count: the plane cuts the level's last cell, so hi = n_fine / 2^l
+//   need not be a grid plane; hi = n_global on the finest level, where this
+//   is the 1/2 and 1 of the grid-plane side exactly),
+//   -1 = a free-slip/symmetry side (mirror), and for the drum
 //   disc of radius R about (cx, cy) min(s -+ (x_f - cx), h) / h with
 //   s = sqrt(R^2 - (y_f - cy)^2) (the same along y), floored at 1e-8 (an
 //   unknown face lies strictly inside) - the convention of
@@ -25,12 +29,26 @@ struct WallSpec {
   int drum = 0;
   Real R = 0, cx = 0, cy = 0;
   int side[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // viscous::Side per axis and side
+  // Upper boundary plane per axis in global index units of this level (the
+  // finest n_global halved per coarsening; exact in binary, no round-off).
+  Real hi[3] = {0, 0, 0};
 };
 
 // sqrt(R^2 - t^2) without cancellation near the wall; 0 outside.
 KOKKOS_INLINE_FUNCTION Real wall_half_chord(Real R, Real t) {
   const Real a = kmath::fabs(t);
   return a < R ? kmath::sqrt((R - a) * (R + a)) : Real(0);
+}
+
+// True where grid plane idx along axis a (a face or edge index) lies on or
+// beyond a box side (not x, y of a drum: the disc is the wall there). The
+// faces of family a on such a plane hold u'_a = 0 all along it (a mirror's
+// normal component, a no-slip wall's deviation), so the cross difference
+// d_f u_a of a shear stress there is exactly 0, not one for the next edge inward.
+KOKKOS_INLINE_FUNCTION bool on_box_side(const WallSpec& s, int a, int idx) {
+  if (a >= s.g.dim || (s.drum && a < 2) || s.side[a][0] == 0) return false;
+  const int gi = s.g.global_index(a, idx);
+  return gi <= 0 || Real(gi) >= s.hi[a];
 }
 
 // Centre of face (i, j, k) of family f along axis a.
@@ -44,11 +62,12 @@ KOKKOS_INLINE_FUNCTION Real wall_theta(const WallSpec& s, int f, int i, int j, i
   const int a = d / 2, b = d % 2;
   const int idx[3] = {i, j, k};
   Real th = 1;
-  if (a < g.dim && a != f) {
+  if (a < g.dim) {
     const int gi = g.global_index(a, idx[a]);
     const int sd = s.side[a][b];
-    const bool edge = b == 0 ? gi == 0 : gi == g.n_global[a] - 1;
-    if (sd != 0 && edge) th = sd == 1 ? Real(0.5) : Real(-1);
+    const Real x = a == f ? Real(gi) : Real(gi) + Real(0.5);  // the face centre in index units
+    if (sd == 2 && a != f && (b == 0 ? gi == 0 : gi == g.n_global[a] - 1)) th = Real(-1);
+    if (sd == 1) th = kmath::min(th, b == 0 ? x : s.hi[a] - x);  // a == f, b == 0: x >= 1 on an unknown
   }
   if (!s.drum || a > 1) return th;
   const Real dx = wall_face_coord(g, f, 0, i) - s.cx, dy = wall_face_coord(g, f, 1, j) - s.cy;

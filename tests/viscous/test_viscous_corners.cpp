@@ -178,11 +178,12 @@ namespace {
 
 // One implicit step of the flat santos bed (3D half drum, N cells across,
 // N / 2 in z) on dec; u returns the solution.
-SolveStats edge_bed_step(const Decomposition& dec, int corner_sweeps, FaceField& u) {
+SolveStats edge_bed_step(const Decomposition& dec, int corner_sweeps, FaceField& u, int odd = 1) {
   BedProblem p;
   const Grid& g = dec.local_grid();
   ViscousOptions opt;
   opt.corner_sweeps = corner_sweeps;
+  opt.odd_coarsening = odd;
   ViscousSolver s(dec, drum_domain(p.R, p.omega), opt);
   FaceField rho_f(g, "rho_f"), rhs(g, "rhs");
   ScalarField eta("eta", g.extent(0), g.extent(1), g.extent(2));
@@ -194,6 +195,10 @@ SolveStats edge_bed_step(const Decomposition& dec, int corner_sweeps, FaceField&
 
 // max |a - b| over the owned faces of the parallel field a against the
 // single-block b, and max |b| (global).
+struct Int2 {
+  int nz, odd;
+};
+
 std::pair<Real, Real> rank_diff(const Decomposition& par, const FaceField& a, const Grid& gs, const FaceField& b) {
   const Grid& gp = par.local_grid();
   Real diff = 0, scale = 0;
@@ -221,20 +226,23 @@ TEST_CASE("viscous: 3D solve with edge blocks: any rank count gives the same ite
   const Real R = BedProblem{}.R;
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  // nz = 12: two levels; nz = 13 (odd, as the santos half drums): one level,
-  // the blocks inside the coarse sweeps.
-  for (const int nz : {12, 13}) {
+  // nz = 12: two levels; nz = 11 (odd): 11 -> 6 at the end wall, split 6 / 5
+  // across z (the odd block ends the axis); nz = 13 without odd coarsening:
+  // one level, the blocks inside the coarse sweeps (with it, the split 7 / 6
+  // would stop the hierarchy on the z-split rank counts only).
+  for (const Int2 c : {Int2{12, 1}, Int2{11, 1}, Int2{13, 0}}) {
+    const int nz = c.nz, odd = c.odd;
     auto ser = drum_decomposition(MPI_COMM_SELF, 3, N, R, nz);
     FaceField us(ser->local_grid(), "u_ser"), u0(ser->local_grid(), "u_off");
-    const SolveStats ss = edge_bed_step(*ser, 1, us);
-    const SolveStats s0 = edge_bed_step(*ser, 0, u0);
+    const SolveStats ss = edge_bed_step(*ser, 1, us, odd);
+    const SolveStats s0 = edge_bed_step(*ser, 0, u0, odd);
     REQUIRE(ss.converged);
     // The default split, and one with a seam across z (the edges along x and
     // y meet it; the symmetry plane and the end wall lie on different blocks).
     for (const Int3 dims : {Int3{{0, 0, 0}}, Int3{{size / 2 > 1 ? 2 : 1, 1, size > 1 ? 2 : 1}}}) {
       auto par = drum_decomposition(MPI_COMM_WORLD, 3, N, R, nz, dims);
       FaceField up(par->local_grid(), "u_par");
-      const SolveStats sp = edge_bed_step(*par, 1, up);
+      const SolveStats sp = edge_bed_step(*par, 1, up, odd);
       REQUIRE(sp.iterations == ss.iterations);
       const auto d = rank_diff(*par, up, ser->local_grid(), us);
       const auto d0 = rank_diff(*par, up, ser->local_grid(), u0);  // the blocks are on: other iterates than without

@@ -52,6 +52,9 @@ viscous::ViscousOptions env_options() {
   o.flexible = ienv("V_FLEXIBLE", o.flexible);
   o.trace = ienv("V_TRACE", o.trace);
   o.corner_sweeps = ienv("V_CORNER", o.corner_sweeps);
+  o.odd_coarsening = ienv("V_ODD", o.odd_coarsening);
+  o.side_transfer = ienv("V_SIDE", o.side_transfer);
+  o.plane_shear = ienv("V_PLANE", o.plane_shear);
   return o;
 }
 // Connected pieces (face neighbours, 2D/3D) of the cells with eta > eta_min:
