@@ -25,7 +25,7 @@ constexpr Real kPureEpsN = Real(1e-12);  // pure-cell threshold of the height en
 // candidates) must not switch on round-off: blocks that are symmetric by
 // construction (a thin streak between full rows whose cells hold 1 - 1e-16)
 // tie exactly up to the noise of their "full" cells, and a comparison
-// decided by that noise flips the normal (docs/vof.md "Rank agreement").
+// decided by that noise flips the normal (docs/vof.md "Small cut cells", rank agreement).
 // Near-ties within these margins go to the first option, so the switch lies
 // away from where the data concentrate.
 constexpr Real kTieSum = Real(1e-12);  // absolute, on sums of 3 (3D: 9) fractions

@@ -5,7 +5,7 @@
 // (run_outputs asks 1e-9 after 0.3 s). Session 7 measured 5.2e-8 on the
 // open polygon path against 1.6e-13 on the rectangle: an ELVIRA sign flip
 // decided by the round-off of "full" cells (tests/vof/test_sensitivity_trace.cpp,
-// docs/vof.md "Rank agreement"). A few seconds.
+// docs/vof.md "Small cut cells", rank agreement). A few seconds.
 #include <catch2/catch.hpp>
 
 #include <cmath>

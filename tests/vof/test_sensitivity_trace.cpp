@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "core/geometry/cut_cell_geometry.hpp"
 #include "core/vof/advect_vof.hpp"
@@ -95,7 +96,8 @@ TEST_CASE("trace of the open-polygon VoF's round-off amplification", "[vof][unit
   Decomposition dec(MPI_COMM_SELF, d.global);
   const Grid& g = dec.local_grid();
   const CutCellGeometry geo = build_drum_geometry(g, d.shape);
-  const double eps = 1e-13;
+  const char* env = std::getenv("DRUM_TRACE_EPS");  // by hand: other perturbations
+  const double eps = env ? std::atof(env) : 1e-13;
   TraceRun A = make_run(g, geo, d.shape, 0), B = make_run(g, geo, d.shape, eps);
   VofOptions opt;
   VofAdvector vof(dec, geo, opt);
@@ -137,7 +139,7 @@ TEST_CASE("trace of the open-polygon VoF's round-off amplification", "[vof][unit
           if (axis == 0 && i + 1 == c.hi[0]) dfl.add(std::fabs(fa(i + 1, j, 0) - fb(i + 1, j, 0)), i + 1, j);
           if (axis == 1 && j + 1 == c.hi[1]) dfl.add(std::fabs(fa(i, j + 1, 0) - fb(i, j + 1, 0)), i, j + 1);
         }
-      const double amp = dfl.d / std::max(din.d, 1e-14);
+      const double amp = dfl.d / std::max(din.d, 0.1 * eps);
       worst = std::max(worst, amp);
       if (amp > 1e2) std::printf("step %3d axis %d: d alpha in %.3g (%d,%d) out %.3g (%d,%d) planes %.3g (%d,%d) flux %.3g (%d,%d) "
                   "ratio %.3g plane flips %d\n",
@@ -163,5 +165,5 @@ TEST_CASE("trace of the open-polygon VoF's round-off amplification", "[vof][unit
   // Before the tie margins of normal_point.hpp: 7.5e-5 / 1.5e-13 (an ELVIRA
   // sign flip at a thin air streak between full rows); after: ~4.
   WARN("largest flux difference / input difference of a sweep: " << worst);
-  CHECK(worst < 1e3);
+  if (!env) CHECK(worst < 1e3);
 }
