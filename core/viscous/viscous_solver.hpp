@@ -11,9 +11,9 @@
 // within a solve (fixed sweep counts, stiff face lists set once per solve,
 // no tolerance inside), so the one basis V suffices; FGMRES (the bases V and
 // Z = M^-1 V, twice the memory, one V-cycle less per restart cycle) is
-// ViscousOptions::flexible. Levels coarsened by 2
-// while every block allows it (an odd count to ceil(n / 2) at a no-slip end), coefficients rediscretised on every level
-// (rho_f and eta averaged, edge eta re-averaged, the wall distances of the
+// ViscousOptions::flexible. Levels coarsened by 2 while every block allows
+// it (an odd count to ceil(n / 2) at a no-slip box end), coefficients
+// rediscretised on every level (rho_f and eta averaged, edge eta re-averaged, the wall distances of the
 // coarse grid itself), symmetric red-black Gauss-Seidel by face family on
 // rows assembled once per solve (ViscousOptions::assembled).
 // Build once per geometry, update() when rho_f or eta change, solve() every
