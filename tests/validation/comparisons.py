@@ -77,13 +77,13 @@ def ding_table(g):
 
 
 def endwall_table(g):
-    out = ["| scene | cells | angle, symmetry plane [deg] | angle, end wall [deg] | difference [deg] | "
-           "end-wall velocity ratio | regime |", "|---|---|---|---|---|---|---|"]
+    out = ["| scene | Omega [rad/s] | cells | angle, symmetry plane [deg] | angle, end wall [deg] | difference [deg] | "
+           "end-wall velocity ratio | regime |", "|---|---|---|---|---|---|---|---|"]
     for (scene, omega), runs in g.items():
         for r in runs:
             if r.ok and r.dim == 3:
                 a, b = r.get("angle_deg"), r.get("angle_endwall_deg")
-                out.append(f"| {scene} | {r.cells} | {fmt(a, '.2f')} | {fmt(b, '.2f')} | {fmt(b - a, '.2f')} | "
+                out.append(f"| {scene} | {omega:g} | {r.cells} | {fmt(a, '.2f')} | {fmt(b, '.2f')} | {fmt(b - a, '.2f')} | "
                            f"{fmt(r.get('endwall_velocity_ratio'), '.3f')} | {r.summary.get('regime')} |")
     return out
 

@@ -94,6 +94,10 @@ def plot_group(runs, png):
             ax[3].annotate(str(r.cells), (x, max(rows[0][2]["angle_deg"], 1e-6)), fontsize=7)
         ax[3].set(xlabel="wall time [s]", ylabel="|error| vs finest mesh", title="mesh convergence")
         legend(ax[3])
+    else:  # one completed mesh: nothing to compare, say so instead of an empty frame
+        ax[3].set(title="mesh convergence", xticks=[], yticks=[])
+        ax[3].text(0.5, 0.5, "one completed mesh:\nno convergence to show", ha="center", va="center",
+                   transform=ax[3].transAxes)
     for a in ax[:3]:
         legend(a)
     fig.tight_layout()
