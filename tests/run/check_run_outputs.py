@@ -36,7 +36,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 CHECK_XDMF = os.path.join(HERE, "..", "..", "tools", "check_xdmf.py")
 EXE = os.environ["DRUM_KOKKOS"]
 MPIRUN = os.environ.get("DRUM_MPIRUN", "mpirun --oversubscribe --allow-run-as-root").split()
-ARGS = ["--omega", "1.45", "--fill", "0.314", "--cells", "48", "--time", "0.3",
+# DRUM_RUN_EXTRA: more options for every run of the default case (by hand,
+# e.g. "--set solver.emptied_pressure=reset" to measure an option's 1 vs 2
+# rank agreement; docs/stepper.md). They go first, so ARGS keeps its tail.
+EXTRA = os.environ.get("DRUM_RUN_EXTRA", "").split()
+ARGS = [*EXTRA, "--omega", "1.45", "--fill", "0.314", "--cells", "48", "--time", "0.3",
         "--set", "output.snapshot_interval=0.1", "--set", "output.picture_interval=0.15"]
 from run_checks import expect, failures, ours  # noqa: E402 (tests/run/run_checks.py)
 
