@@ -86,7 +86,7 @@ void build_walls(const Grid& g, const ViscousDomain& dom, ViscousCoef& c, const 
         x[a] = coord(g, a, idx[a], a == f);
         const int gi = g.global_index(a, idx[a]);
         // strictly inside: the face centre below the upper plane (gi + 1/2 across it)
-        const Real xa = a == f ? Real(gi) : Real(gi) + Real(0.5);
+        const Real xa = index_centre(a, f, gi);
         if (a < s.dim && s.side[a][0] != 0) inside = inside && (a == f ? gi > 0 : gi >= 0) && xa < s.hi[a];
       }
       const Real dx = x[0] - s.cx, dy = x[1] - s.cy;

@@ -28,11 +28,11 @@ struct Taps {
 // read 0, a wall halfway between the coarse centres (u at the symmetry
 // plane prolonged at 3/4). Not x, y of a drum (the disc is the wall there).
 KOKKOS_INLINE_FUNCTION void side_taps(const WallSpec& w, const Grid& cg, int a, int f, Taps& t) {
-  if (a >= cg.dim || (w.drum && a < 2) || w.side[a][0] == 0) return;
+  if (!has_box_sides(w, a)) return;
   const Real hi = w.hi[a] / 2;
   for (int n = 0; n < t.n; ++n) {
     const int J = cg.global_index(a, t.idx[n]);
-    const Real x = a == f ? Real(J) : Real(J) + Real(0.5);
+    const Real x = index_centre(a, f, J);
     if (a != f && J < 0) {  // the lower side's ghost, centre -1/2
       t.w[n] *= w.side[a][0] == 2 ? Real(1) : Real(-1);
       t.idx[n] += 1;

@@ -40,13 +40,23 @@ KOKKOS_INLINE_FUNCTION Real wall_half_chord(Real R, Real t) {
   return a < R ? kmath::sqrt((R - a) * (R + a)) : Real(0);
 }
 
+// Axis a ends in box sides (the 3D half drum's z, every axis of a box; not
+// x, y of a drum, where the disc is the wall).
+KOKKOS_INLINE_FUNCTION bool has_box_sides(const WallSpec& s, int a) {
+  return a < s.g.dim && !(s.drum && a < 2) && s.side[a][0] != 0;
+}
+
+// The centre of a face of family f along axis a in index units: the face
+// plane gi itself along f, the cell centre gi + 1/2 across.
+KOKKOS_INLINE_FUNCTION Real index_centre(int a, int f, int gi) { return a == f ? Real(gi) : Real(gi) + Real(0.5); }
+
 // True where grid plane idx along axis a (a face or edge index) lies on or
 // beyond a box side (not x, y of a drum: the disc is the wall there). The
 // faces of family a on such a plane hold u'_a = 0 all along it (a mirror's
 // normal component, a no-slip wall's deviation), so the cross difference
 // d_f u_a of a shear stress there is exactly 0, not one for the next edge inward.
 KOKKOS_INLINE_FUNCTION bool on_box_side(const WallSpec& s, int a, int idx) {
-  if (a >= s.g.dim || (s.drum && a < 2) || s.side[a][0] == 0) return false;
+  if (!has_box_sides(s, a)) return false;
   const int gi = s.g.global_index(a, idx);
   return gi <= 0 || Real(gi) >= s.hi[a];
 }
@@ -65,7 +75,7 @@ KOKKOS_INLINE_FUNCTION Real wall_theta(const WallSpec& s, int f, int i, int j, i
   if (a < g.dim) {
     const int gi = g.global_index(a, idx[a]);
     const int sd = s.side[a][b];
-    const Real x = a == f ? Real(gi) : Real(gi) + Real(0.5);  // the face centre in index units
+    const Real x = index_centre(a, f, gi);
     if (sd == 2 && a != f && (b == 0 ? gi == 0 : gi == g.n_global[a] - 1)) th = Real(-1);
     if (sd == 1) th = kmath::min(th, b == 0 ? x : s.hi[a] - x);  // a == f, b == 0: x >= 1 on an unknown
   }
