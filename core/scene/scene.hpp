@@ -85,6 +85,10 @@ struct Scene {
     int viscous_block_sweeps = 1;  // corner (2D) / edge (3D) block passes at stiff faces
     int viscous_stiff_sweeps = 16; // extra sweeps on the stiff faces
     int viscous_restart = 30;      // GMRES restart length
+    // The half drum's box sides in the viscous multigrid (docs/viscous.md "Session 8").
+    bool viscous_odd_coarsening = true;  // odd counts at a no-slip box end coarsen to ceil(n/2)
+    bool viscous_side_transfer = true;   // transfers extrapolate across box sides
+    bool viscous_plane_shear = true;     // zero cross term of the shear on a box side's plane
   } solver;
 
   struct Output {

@@ -76,6 +76,12 @@ void visit_scene_keys(S& s, F&& f) {
     "corner (2D) / edge (3D) block passes at stiff faces, 0 = off");
   f("solver", "viscous_stiff_sweeps", s.solver.viscous_stiff_sweeps, opt, "extra sweeps on the stiff faces, 0 = off");
   f("solver", "viscous_restart", s.solver.viscous_restart, opt, "GMRES restart length of the viscous solve");
+  f("solver", "viscous_odd_coarsening", s.solver.viscous_odd_coarsening, opt,
+    "viscous multigrid: an odd count at a no-slip box end coarsens to ceil(n/2)");
+  f("solver", "viscous_side_transfer", s.solver.viscous_side_transfer, opt,
+    "viscous multigrid: transfers extrapolate across the box sides");
+  f("solver", "viscous_plane_shear", s.solver.viscous_plane_shear, opt,
+    "viscous stress: zero cross term of the shear on a box side's plane");
   f("output", "snapshot_interval", s.output.snapshot_interval, opt, "simulated seconds between snapshots");
   f("output", "checkpoint_interval", s.output.checkpoint_interval, opt,
     "simulated seconds between checkpoints");

@@ -40,6 +40,9 @@ StepperOptions stepper_options(const Scene& scene) {
   o.viscous.corner_sweeps = scene.solver.viscous_block_sweeps;
   o.viscous.stiff_sweeps = scene.solver.viscous_stiff_sweeps;
   o.viscous.restart = scene.solver.viscous_restart;
+  o.viscous.odd_coarsening = scene.solver.viscous_odd_coarsening;
+  o.viscous.side_transfer = scene.solver.viscous_side_transfer;
+  o.viscous.plane_shear = scene.solver.viscous_plane_shear;
   return o;
 }
 

@@ -180,6 +180,9 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(d.viscous.corner_sweeps == vo.corner_sweeps);
   CHECK(d.viscous.stiff_sweeps == vo.stiff_sweeps);
   CHECK(d.viscous.restart == vo.restart);
+  CHECK(d.viscous.odd_coarsening == vo.odd_coarsening);
+  CHECK(d.viscous.side_transfer == vo.side_transfer);
+  CHECK(d.viscous.plane_shear == vo.plane_shear);
 
   const std::vector<SceneOverride> o = {{"grid.cells", "32"},
                             {"solver.poisson_max_iterations", "77"},
@@ -187,7 +190,10 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
                             {"solver.viscous_sweeps", "3"},
                             {"solver.viscous_block_sweeps", "0"},
                             {"solver.viscous_stiff_sweeps", "5"},
-                            {"solver.viscous_restart", "12"}};
+                            {"solver.viscous_restart", "12"},
+                            {"solver.viscous_odd_coarsening", "false"},
+                            {"solver.viscous_side_transfer", "false"},
+                            {"solver.viscous_plane_shear", "false"}};
   const StepperOptions s = stepper_options(load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR)));
   CHECK(s.poisson_max_iterations == 77);
   CHECK(s.viscous_max_cycles == 9);
@@ -196,4 +202,7 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(s.viscous.corner_sweeps == 0);
   CHECK(s.viscous.stiff_sweeps == 5);
   CHECK(s.viscous.restart == 12);
+  CHECK(s.viscous.odd_coarsening == 0);
+  CHECK(s.viscous.side_transfer == 0);
+  CHECK(s.viscous.plane_shear == 0);
 }
