@@ -176,8 +176,8 @@ void check_words(const Scene& s) {
   if (s.init.motion != "rest" && s.init.motion != "solid-body")
     throw InputError("init.motion = '" + s.init.motion + "': must be rest or solid-body");
   const std::string& ep = s.solver.emptied_pressure;
-  if (ep != "keep" && ep != "reset" && ep != "air" && ep != "scale")
-    throw InputError("solver.emptied_pressure = '" + ep + "': must be keep, reset, air or scale");
+  if (ep != "keep" && ep != "reset" && ep != "air" && ep != "scale" && ep != "blend")
+    throw InputError("solver.emptied_pressure = '" + ep + "': must be keep, reset, air, scale or blend");
 }
 
 }  // namespace

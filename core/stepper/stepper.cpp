@@ -22,7 +22,8 @@ momentum::EmptiedMode emptied_mode(const std::string& name) {
   if (name == "reset") return momentum::EmptiedMode::reset;
   if (name == "air") return momentum::EmptiedMode::air;
   if (name == "scale") return momentum::EmptiedMode::scale;
-  throw std::invalid_argument("solver.emptied_pressure = '" + name + "': must be keep, reset, air or scale");
+  if (name == "blend") return momentum::EmptiedMode::blend;
+  throw std::invalid_argument("solver.emptied_pressure = '" + name + "': must be keep, reset, air, scale or blend");
 }
 
 StepperOptions stepper_options(const Scene& scene) {
@@ -358,7 +359,12 @@ void Stepper::advect(Real dt, StepStats& out) {
   in.mode = opt_.emptied_pressure;
   in.air_alpha = kAirAlpha;
   in.rho_air = mix_.rho_air;
-  if (in.mode != momentum::EmptiedMode::reset) {
+  if (in.mode == momentum::EmptiedMode::blend) {
+    Real sums[2];
+    momentum::air_gauge_sums(s_.local(), alpha_old_, s_.geom.kappa, phi_, st.p, mix_.rho_air, kAirAlpha, sums);
+    const Real w = s_.dec->sum(sums[0]), wp = s_.dec->sum(sums[1]);
+    in.air_gauge = w > 0 ? wp / w : Real(0);
+  } else if (in.mode != momentum::EmptiedMode::reset) {
     Real sums[2];
     momentum::air_potential_sums(s_.local(), alpha_old_, s_.geom.kappa, phi_, kAirAlpha, sums);
     const Real w = s_.dec->sum(sums[0]), wphi = s_.dec->sum(sums[1]);

@@ -15,9 +15,16 @@
 //   scale  p = p_air + (p^n - p_air) alpha^{n+1} / alpha^n, p_air as in air,
 //          in every cell that held grains and lost some (continuous in
 //          alpha^{n+1}; emptied cells get p_air)
+// Those three decide by the threshold a_air which cells change. blend
+// (emptied_point.hpp) does not: p = p^n - L (p^n - p_air) in every cell,
+// L continuous in alpha^n and alpha^{n+1} (0 where alpha did not fall or
+// ends above blend_alpha), p_air = rho_air Phi + C with the gauge-free
+// C = <p^n - rho_air Phi> weighted by kappa max(0, 1 - alpha^n / a_air):
+// the air at rest in p^n's own gauge, each weight continuous in alpha.
 // Every other cell keeps p^n bit for bit (a bed at rest). Interior cells of
 // the block only; the caller exchanges p.
 #include "core/par_for.hpp"
+#include "kernels/momentum/emptied_point.hpp"
 #include "kernels/momentum/momentum_ops.hpp"
 
 namespace drum::momentum {
@@ -35,7 +42,42 @@ void air_potential_sums(const Grid& g, const ScalarField& alpha, const ScalarFie
   });
 }
 
+void air_gauge_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
+                    const ScalarField& p, Real rho_air, Real air_alpha, Real sums[2]) {
+  const ScalarField a = alpha, kap = kappa, ph = phi, pp = p;
+  const bool cut = kappa.size() > 0;
+  const Real a_w = air_alpha, r = rho_air;
+  sums[0] = par_sum("momentum::air_gauge_weight", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    return (cut ? kap(i, j, k) : Real(1)) * air_weight(a(i, j, k), a_w);
+  });
+  sums[1] = par_sum("momentum::air_gauge", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    const Real s = (cut ? kap(i, j, k) : Real(1)) * air_weight(a(i, j, k), a_w);
+    return s > 0 ? s * (pp(i, j, k) - r * ph(i, j, k)) : Real(0);
+  });
+}
+
+namespace {
+
+// blend: every cell, continuous in both alphas; counts the cells that held
+// more than a_air and now hold at most a_air (a statistic only).
+long blend_emptied_pressure(const Grid& g, const EmptiedInputs& in, const ScalarField& p) {
+  const ScalarField a0 = in.alpha_old, a1 = in.alpha_new, ph = in.phi, pp = p;
+  const Real a_w = in.air_alpha, a_e = in.blend_alpha, rho_air = in.rho_air, gauge = in.air_gauge;
+  return long(par_sum("momentum::blend_emptied_pressure", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    const Real old_a = a0(i, j, k), new_a = a1(i, j, k);
+    const Real loss = emptied_loss(old_a, new_a, a_w, a_e);
+    if (loss > 0) {
+      const Real p0 = pp(i, j, k);
+      pp(i, j, k) = p0 - loss * (p0 - (rho_air * ph(i, j, k) + gauge));
+    }
+    return old_a > a_w && new_a <= a_w ? Real(1) : Real(0);
+  }));
+}
+
+}  // namespace
+
 long relax_emptied_pressure(const Grid& g, const EmptiedInputs& in, const ScalarField& p) {
+  if (in.mode == EmptiedMode::blend) return blend_emptied_pressure(g, in, p);
   const ScalarField a0 = in.alpha_old, a1 = in.alpha_new, ph = in.phi, pp = p;
   const Real tol = in.air_alpha, rho_air = in.rho_air, phi_air = in.phi_air;
   const int mode = int(in.mode);

@@ -82,11 +82,15 @@ void face_density(const Grid& g, const ScalarField& rho, const FaceField& rho_f,
 // phi_air), or scale its excess over that air value by alpha^{n+1}/alpha^n
 // where alpha fell. alpha_old: alpha^n; phi_air: <Phi> over the pure-air
 // cells of alpha^n (air_potential_sums, reduced by the caller).
-enum class EmptiedMode { keep, reset, air, scale };
+// blend (continuous in alpha^n and alpha^{n+1}, no threshold): p = p_air +
+// (1 - L) (p^n - p_air), p_air = rho_air Phi + air_gauge, L of emptied_point.hpp.
+enum class EmptiedMode { keep, reset, air, scale, blend };
 struct EmptiedInputs {
   ScalarField alpha_old, alpha_new, phi;
   EmptiedMode mode = EmptiedMode::air;
   Real air_alpha = 1e-6, rho_air = 0, phi_air = 0;
+  Real air_gauge = 0;      // blend: <p^n - rho_air Phi>_air (air_gauge_sums)
+  Real blend_alpha = 0.1;  // blend: cells ending above it keep p^n bit for bit
 };
 // Returns the block's emptied cells (alpha^n > air_alpha >= alpha^{n+1});
 // interior cells only, the caller exchanges p.
@@ -95,6 +99,10 @@ long relax_emptied_pressure(const Grid& g, const EmptiedInputs& in, const Scalar
 // kappa (1 when kappa is empty: a box).
 void air_potential_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
                         Real air_alpha, Real sums[2]);
+// blend's gauge: the block's sums of s and s (p - rho_air Phi), s = kappa
+// max(0, 1 - alpha / air_alpha) (kappa = 1 in a box), continuous in alpha.
+void air_gauge_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
+                    const ScalarField& p, Real rho_air, Real air_alpha, Real sums[2]);
 
 void momentum_rhs(const Grid& g, const PredictorInputs& in, Real dt, const FaceField& rhs);
 // (for the initial pressure: the projection of a gives the p that balances it)

@@ -26,7 +26,7 @@ struct Cells {
 };
 
 std::vector<Real> run_kernel(momentum::EmptiedMode mode, const Real old_a[8], const Real new_a[8], long& emptied,
-                             Real phi_air) {
+                             Real phi_air, Real air_gauge = 0) {
   Cells c;
   auto a0 = Kokkos::create_mirror_view(c.a0), a1 = Kokkos::create_mirror_view(c.a1);
   auto ph = Kokkos::create_mirror_view(c.phi), p = Kokkos::create_mirror_view(c.p);
@@ -49,6 +49,7 @@ std::vector<Real> run_kernel(momentum::EmptiedMode mode, const Real old_a[8], co
   in.mode = mode;
   in.rho_air = 1.2;
   in.phi_air = phi_air;
+  in.air_gauge = air_gauge;
   emptied = momentum::relax_emptied_pressure(c.g, in, c.p);
   const auto out = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.p);
   std::vector<Real> v;
@@ -103,20 +104,89 @@ TEST_CASE("emptied pressure: the kernel touches only cells that held grains and 
   CHECK(std::fabs(scale[7] - p0[7]) <= 1e-12 * p0[7]);  // round-off loss, round-off change
 }
 
+TEST_CASE("emptied pressure: blend is continuous in both alphas and exact at its limits", "[stepper][unit]") {
+  // The cases of the threshold test above; p_air = rho_air Phi + C.
+  const Real old_a[8] = {1, 0.3, 0.8, 0, 1e-17, 0.01, 2e-6, 1};
+  const Real new_a[8] = {1, 0, 0.5, 0.2, 1e-18, 1e-19, 1.5e-6, 1 - 2e-16};
+  const Real C = -3.5, a_w = 1e-6, a_e = 0.1;
+  long n = 0;
+  const auto p0 = [](int m) { return Real(100 + 10 * m); };
+  const auto p_air = [&](int m) { return 1.2 * (-9.81 * 0.01 * m) + C; };
+  const auto b = run_kernel(momentum::EmptiedMode::blend, old_a, new_a, n, 0, C);
+  CHECK(n == 2);  // 1 and 5 crossed a_w (a statistic only)
+  // alpha did not fall (0, 3) or ends above a_e (2, 7): p^n bit for bit.
+  for (int m : {0, 2, 3, 7}) CHECK(b[m] == p0(m));
+  CHECK(b[1] == Approx(p_air(1)).epsilon(1e-14));  // emptied completely
+  CHECK(std::fabs(b[5] - p_air(5)) <= 1e-15 * p0(5));  // to 1e-19: the loss 1 - 1e-17
+  // Air round-off (1e-17 -> 1e-18) moves by at most 1e-11 of its excess.
+  CHECK(std::fabs(b[4] - p0(4)) <= 1e-11 * std::fabs(p0(4) - p_air(4)));
+  // 2e-6 -> 1.5e-6: lost a quarter, g = 1 - 1.5e-5.
+  const Real l6 = 0.25 * (1 - 1.5e-6 / a_e);
+  CHECK(b[6] == Approx(p0(6) - l6 * (p0(6) - p_air(6))).epsilon(1e-13));
+
+  // Continuity: every alpha perturbed by delta moves p by at most
+  // (1/a_w + 1/a_e) delta |p^n - p_air| (the Lipschitz bound of the loss),
+  // and by round-off where alpha is of order one; the former thresholds
+  // (alpha^n or alpha^{n+1} at a_w = 1e-6) included.
+  const Real o2[8] = {0.3, 0.3, 1e-6, 1e-6 + 1e-14, 2e-6, 0.9, 0.02, 0.5};
+  const Real n2[8] = {0.05, 0.1, 1e-6 - 1e-14, 0, 1e-6, 0.0999999999999999, 0.01, 0.5};
+  const Real delta = 1e-14;
+  Real o3[8], n3[8];
+  for (int m = 0; m < 8; ++m) {
+    o3[m] = o2[m] + (m % 2 ? delta : -delta);
+    n3[m] = n2[m] + delta;
+  }
+  const auto q2 = run_kernel(momentum::EmptiedMode::blend, o2, n2, n, 0, C);
+  const auto q3 = run_kernel(momentum::EmptiedMode::blend, o3, n3, n, 0, C);
+  for (int m = 0; m < 8; ++m) {
+    INFO("case " << m << ": " << q2[m] << " vs " << q3[m]);
+    const Real excess = std::fabs(p0(m) - p_air(m));
+    CHECK(std::fabs(q3[m] - q2[m]) <= 2 * (1 / a_w + 1 / a_e) * delta * excess + 1e-13 * p0(m));
+    if (o2[m] > 1e-3) CHECK(std::fabs(q3[m] - q2[m]) <= 1e-12 * p0(m));
+  }
+  CHECK(q2[7] == p0(7));  // unchanged alpha, bit for bit
+}
+
+TEST_CASE("emptied pressure: blend's air gauge is p^n's own, from continuous weights", "[stepper][unit]") {
+  // Cells 0-3 air (alpha 0, 1e-17, 0, 5e-7: weight 1/2) with p = rho_air Phi
+  // + C, cells 4-7 granular p; the gauge is C, whatever the bed holds, and
+  // a constant added to p moves it by that constant.
+  Cells c;
+  auto a = Kokkos::create_mirror_view(c.a0), ph = Kokkos::create_mirror_view(c.phi);
+  auto p = Kokkos::create_mirror_view(c.p);
+  const int ng = c.g.ng[0];
+  const Real alpha[8] = {0, 1e-17, 0, 5e-7, 1, 0.5, 1e-6, 0.99};
+  const Real rho_air = 1.2, C = 7.25;
+  for (int m = 0; m < 8; ++m) {
+    const int i = ng + m % 4, j = ng + m / 4;
+    a(i, j, 0) = alpha[m];
+    ph(i, j, 0) = -9.81 * 0.01 * m;
+    p(i, j, 0) = m < 4 ? rho_air * ph(i, j, 0) + C : 300 + 40 * m;
+  }
+  Kokkos::deep_copy(c.a0, a);
+  Kokkos::deep_copy(c.phi, ph);
+  for (const Real shift : {0.0, 123.0}) {
+    auto ps = Kokkos::create_mirror_view(c.p);
+    Kokkos::deep_copy(ps, p);
+    for (int m = 0; m < 8; ++m) ps(ng + m % 4, ng + m / 4, 0) += shift;
+    Kokkos::deep_copy(c.p, ps);
+    Real sums[2];
+    momentum::air_gauge_sums(c.g, c.a0, ScalarField(), c.phi, c.p, rho_air, 1e-6, sums);
+    CHECK(sums[0] == Approx(3.5 - 1e-11).epsilon(1e-14));
+    CHECK(sums[1] / sums[0] == Approx(C + shift).epsilon(1e-14));
+  }
+}
+
 TEST_CASE("emptied pressure: bad mode names are refused", "[stepper][unit]") {
   CHECK(emptied_mode("keep") == momentum::EmptiedMode::keep);
   CHECK(emptied_mode("air") == momentum::EmptiedMode::air);
+  CHECK(emptied_mode("blend") == momentum::EmptiedMode::blend);
   CHECK_THROWS_WITH(emptied_mode("zero"), Catch::Contains("solver.emptied_pressure = 'zero'"));
-  CHECK_THROWS_WITH(corner("zero"), Catch::Contains("must be keep, reset, air or scale"));
+  CHECK_THROWS_WITH(corner("zero"), Catch::Contains("must be keep, reset, air, scale or blend"));
 }
 
-TEST_CASE("emptied pressure: the blown-up stability corner keeps its air below 60 m/s", "[stepper][verification]") {
-  // With the stale p^n kept (solver.emptied_pressure = keep) this run stops
-  // with status 3 at step 80: air at 428 m/s, above the run's limit
-  // 100 (Omega R + sqrt(g R)) = 191 m/s. Reset, the worst air speed of the
-  // quarter revolution was 24 m/s (13 x sqrt((Omega R)^2 + 4 g R) = 1.85
-  // m/s); the bound 60 m/s leaves 2.5 x that and is 7 x below the old burst.
-  const Scene sc = corner("reset");
+static void check_corner(const char* mode) {
+  const Scene sc = corner(mode);
   DrumSetup s = make_drum_setup(sc, MPI_COMM_WORLD);
   Stepper st(s, sc);
   const Real quarter = 0.5 * M_PI / sc.drum.omega;
@@ -135,4 +205,17 @@ TEST_CASE("emptied pressure: the blown-up stability corner keeps its air below 6
   CHECK(s.state.t >= quarter);
   CHECK(emptied > 0);  // the case exercises the kernel
   CHECK(umax < 60);
+}
+
+TEST_CASE("emptied pressure: the blown-up stability corner keeps its air below 60 m/s", "[stepper][verification]") {
+  // With the stale p^n kept (solver.emptied_pressure = keep) this run stops
+  // with status 3 at step 80: air at 428 m/s, above the run's limit
+  // 100 (Omega R + sqrt(g R)) = 191 m/s. Reset, the worst air speed of the
+  // quarter revolution was 24 m/s (13 x sqrt((Omega R)^2 + 4 g R) = 1.85
+  // m/s); the bound 60 m/s leaves 2.5 x that and is 7 x below the old burst.
+  // blend (no threshold) must do as well.
+  for (const char* mode : {"reset", "blend"}) {
+    INFO("solver.emptied_pressure = " << mode);
+    check_corner(mode);
+  }
 }
