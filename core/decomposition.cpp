@@ -148,6 +148,13 @@ void Decomposition::sum(long* v, int count) const {
   if (count > 0) MPI_Allreduce(MPI_IN_PLACE, v, count, MPI_LONG, MPI_SUM, comm_);
 }
 
+void Decomposition::max(Real* v, int count) const {
+  if (count > 0) MPI_Allreduce(MPI_IN_PLACE, v, count, MPI_DOUBLE, MPI_MAX, comm_);
+}
+void Decomposition::sum_exact(std::int64_t* v, int count) const {
+  if (count > 0) MPI_Allreduce(MPI_IN_PLACE, v, count, MPI_INT64_T, MPI_SUM, comm_);
+}
+
 static_assert(sizeof(Real) == sizeof(double), "reductions send Real as MPI_DOUBLE");
 
 }  // namespace drum

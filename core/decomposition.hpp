@@ -27,6 +27,8 @@
 
 #include <mpi.h>
 
+#include <cstdint>
+
 #include "core/fields.hpp"
 
 namespace drum {
@@ -83,6 +85,10 @@ class Decomposition {
   long min(long v) const;
   void sum(Real* v, int count) const;  // in place, element-wise
   void sum(long* v, int count) const;  // in place, element-wise
+  void max(Real* v, int count) const;  // in place, element-wise
+  // In place, element-wise, MPI_INT64_T: the exact words of repro::sums
+  // (core/repro_sum.hpp), whose order of addition does not matter.
+  void sum_exact(std::int64_t* v, int count) const;
 
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;

@@ -85,6 +85,12 @@ Real LevelComm::max(Real v) const {
   if (size_ > 1) MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return out;
 }
+void LevelComm::max(Real* v, int n) const {
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MAX, comm_);
+}
+void LevelComm::sum_exact(std::int64_t* v, int n) const {
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_INT64_T, MPI_SUM, comm_);
+}
 int LevelComm::min(int v) const {
   int out = v;
   if (size_ > 1) MPI_Allreduce(&v, &out, 1, MPI_INT, MPI_MIN, comm_);

@@ -14,6 +14,7 @@
 
 #include <mpi.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "core/decomposition.hpp"
@@ -43,6 +44,9 @@ class LevelComm {
   void sum(Real* v, int n) const;
   Real max(Real v) const;
   int min(int v) const;
+  // The two reductions of repro::sums (core/repro_sum.hpp), in place.
+  void max(Real* v, int n) const;
+  void sum_exact(std::int64_t* v, int n) const;
 
  private:
   const Decomposition* decomp_ = nullptr;

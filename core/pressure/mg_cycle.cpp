@@ -9,8 +9,17 @@
 
 #include "core/par_for.hpp"
 #include "core/pressure/poisson_solver.hpp"
+#include "core/repro_sum.hpp"
 
 namespace drum::pressure {
+
+// Every global sum of the solver is a repro::sum: the same bits on any rank
+// count, so no iteration count or stopping test differs between 1 and N
+// ranks. The fused kernels (apply_dot, cg_update, compute_residual) still
+// write their vectors; their local float sums are not used.
+Real global_dot(const LevelComm& c, const Grid& g, const ScalarField& a, const ScalarField& b) {
+  return repro::sum(c, "pressure::dot", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { return a(i, j, k) * b(i, j, k); });
+}
 
 void PoissonSolver::smooth(int l, int sweeps, bool forward) {
   MgLevel& L = levels_[l];
@@ -23,8 +32,15 @@ void PoissonSolver::smooth(int l, int sweeps, bool forward) {
 
 Real PoissonSolver::masked_mean(int l, const ScalarField& v) const {
   const MgLevel& L = levels_[l];
-  Real s[2] = {mg::dot(L.g, v, L.mask), mg::dot(L.g, L.mask, L.mask)};
-  L.comm.sum(s, 2);
+  const ScalarField m = L.mask;
+  Real s[2];
+  repro::sums<2>(
+      L.comm, "pressure::masked_mean", L.g.cells(),
+      KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
+        t[0] = v(i, j, k) * m(i, j, k);
+        t[1] = m(i, j, k) * m(i, j, k);
+      },
+      s);
   return s[1] > 0 ? s[0] / s[1] : Real(0);
 }
 
@@ -35,21 +51,23 @@ void PoissonSolver::coarse_solve(int l) {
   if (singular_) mg::shift_masked(g, masked_mean(l, L.b), L.mask, L.b);
   mg::set_zero(g, L.x);
   Kokkos::deep_copy(L.r, L.b);
-  Real bb = L.comm.sum(mg::dot(g, L.b, L.b));
+  Real bb = global_dot(L.comm, g, L.b, L.b);
   if (!(bb > 0)) return;
   mg::diag_scale(g, L.A, L.r, cz_);
   Kokkos::deep_copy(cp_, cz_);
-  Real rz = L.comm.sum(mg::dot(g, L.r, cz_));
+  Real rz = global_dot(L.comm, g, L.r, cz_);
   const long max_it = 4 * g.global_cells() + 50;
   for (long it = 0; it < max_it && rz > 0; ++it) {
     L.comm.exchange(g, cp_);
-    const Real pq = L.comm.sum(mg::apply_dot(g, L.A, cp_, cq_));
+    mg::apply_dot(g, L.A, cp_, cq_);
+    const Real pq = global_dot(L.comm, g, cp_, cq_);
     if (!(pq > 0)) break;
     const Real alpha = rz / pq;
-    const Real rr = L.comm.sum(mg::cg_update(g, alpha, cp_, cq_, L.x, L.r));
+    mg::cg_update(g, alpha, cp_, cq_, L.x, L.r);
+    const Real rr = global_dot(L.comm, g, L.r, L.r);
     if (rr <= 1e-20 * bb) break;
     mg::diag_scale(g, L.A, L.r, cz_);
-    const Real rz_new = L.comm.sum(mg::dot(g, L.r, cz_));
+    const Real rz_new = global_dot(L.comm, g, L.r, cz_);
     mg::cg_direction(g, cz_, 0, L.mask, rz_new / rz, cp_);
     rz = rz_new;
   }
@@ -113,12 +131,22 @@ void PoissonSolver::precondition(const ScalarField& r, const ScalarField& z) {
 int PoissonSolver::solve_cg(const ScalarField& x, const ScalarField& r, Real bnorm) {
   const MgLevel& L = levels_[0];
   const Grid& g = L.g;
-  const Real m_sum = L.comm.sum(mg::dot(g, L.mask, L.mask));
-  Real rr = L.comm.sum(mg::dot(g, r, r));
+  const Real m_sum = global_dot(L.comm, g, L.mask, L.mask);
+  Real rr = global_dot(L.comm, g, r, r);
   auto project = [&](const ScalarField& z, const ScalarField& q, Real& zr, Real& zq) {
-    Real s[5];
-    mg::cg_sums(g, z, r, q, L.mask, s);
-    L.comm.sum(s, 5);
+    Real s[5];  // {z r, z q, z mask, q mask, r mask}
+    const ScalarField m = L.mask;
+    repro::sums<5>(
+        L.comm, "pressure::cg_sums", g.cells(),
+        KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
+          const Real mm = m(i, j, k), zz = z(i, j, k), qq = q(i, j, k), rv = r(i, j, k);
+          t[0] = zz * rv;
+          t[1] = zz * qq;
+          t[2] = zz * mm;
+          t[3] = qq * mm;
+          t[4] = rv * mm;
+        },
+        s);
     const Real shift = singular_ && m_sum > 0 ? s[2] / m_sum : Real(0);
     zr = s[0] - shift * s[4];
     zq = s[1] - shift * s[3];
@@ -131,10 +159,12 @@ int PoissonSolver::solve_cg(const ScalarField& x, const ScalarField& r, Real bno
   int it = 0;
   while (it < opt_.max_iterations && std::sqrt(rr) > opt_.tol * bnorm) {
     L.comm.exchange(g, p_);
-    const Real pq = L.comm.sum(mg::apply_dot(g, L.A, p_, q_));
+    mg::apply_dot(g, L.A, p_, q_);
+    const Real pq = global_dot(L.comm, g, p_, q_);
     if (!(pq > 0) || !(rz > 0)) break;
     const Real alpha = rz / pq;
-    rr = L.comm.sum(mg::cg_update(g, alpha, p_, q_, x, r));
+    mg::cg_update(g, alpha, p_, q_, x, r);
+    rr = global_dot(L.comm, g, r, r);
     ++it;
     if (std::sqrt(rr) <= opt_.tol * bnorm) break;
     precondition(r, z_);
@@ -154,11 +184,11 @@ SolveStats PoissonSolver::solve(const ScalarField& rhs, const ScalarField& p) {
   const ScalarField b = b0_, m = L.mask, w = kappa_w_;
   par_for("pressure::negate_rhs", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) = -rhs(i, j, k) * m(i, j, k); });
   if (singular_ && weight_sum_ > 0) {  // compatible right-hand side
-    const Real mean = L.comm.sum(mg::dot(g, b, m)) / weight_sum_;
+    const Real mean = global_dot(L.comm, g, b, m) / weight_sum_;
     par_for("pressure::compatible_rhs", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) -= mean * w(i, j, k); });
     st.compatibility = -mean;
   }
-  const Real bnorm = std::sqrt(L.comm.sum(mg::dot(g, b, b)));
+  const Real bnorm = std::sqrt(global_dot(L.comm, g, b, b));
   st.rhs_norm = bnorm;
   par_for("pressure::mask_guess", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { p(i, j, k) *= m(i, j, k); });
   if (!(bnorm > 0)) {
@@ -167,7 +197,8 @@ SolveStats PoissonSolver::solve(const ScalarField& rhs, const ScalarField& p) {
     return st;
   }
   L.comm.exchange(g, p);
-  Real rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+  poisson::compute_residual(g, L.A, p, b, r0_);
+  Real rr = global_dot(L.comm, g, r0_, r0_);
   st.initial_residual = std::sqrt(rr) / bnorm;
   if (opt_.krylov) {
     // Restart from the true residual if the recursive one drifted below it
@@ -175,7 +206,8 @@ SolveStats PoissonSolver::solve(const ScalarField& rhs, const ScalarField& p) {
     for (int restart = 0; restart < 3; ++restart) {
       st.iterations += solve_cg(p, r0_, bnorm);
       L.comm.exchange(g, p);
-      rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+      poisson::compute_residual(g, L.A, p, b, r0_);
+      rr = global_dot(L.comm, g, r0_, r0_);
       if (std::sqrt(rr) <= opt_.tol * bnorm || st.iterations >= opt_.max_iterations) break;
     }
   } else {
@@ -183,13 +215,15 @@ SolveStats PoissonSolver::solve(const ScalarField& rhs, const ScalarField& p) {
       precondition(r0_, z_);
       mg::axpy(g, 1, z_, p);
       L.comm.exchange(g, p);
-      rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+      poisson::compute_residual(g, L.A, p, b, r0_);
+      rr = global_dot(L.comm, g, r0_, r0_);
       ++st.iterations;
     }
   }
   if (singular_) mg::shift_masked(g, masked_mean(0, p), m, p);
   L.comm.exchange(g, p);
-  rr = L.comm.sum(poisson::compute_residual(g, L.A, p, b, r0_));
+  poisson::compute_residual(g, L.A, p, b, r0_);
+  rr = global_dot(L.comm, g, r0_, r0_);
   st.final_residual = std::sqrt(rr) / bnorm;
   st.converged = st.final_residual <= opt_.tol * (1 + 1e-6);
   return st;
@@ -200,17 +234,21 @@ Real PoissonSolver::residual_norm(const ScalarField& rhs, const ScalarField& p) 
   const ScalarField b = b0_, m = L.mask;
   par_for("pressure::negate_rhs", L.g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) = -rhs(i, j, k) * m(i, j, k); });
   L.comm.exchange(L.g, p);
-  return std::sqrt(L.comm.sum(poisson::compute_residual(L.g, L.A, p, b, r0_)));
+  poisson::compute_residual(L.g, L.A, p, b, r0_);
+  return std::sqrt(global_dot(L.comm, L.g, r0_, r0_));
 }
 
 void PoissonSolver::shift_to_zero_mean(const ScalarField& p, const ScalarField& w) const {
   const MgLevel& L = levels_[0];
   const ScalarField m = L.mask;
-  Real s[2] = {0, 0};
-  s[0] = par_sum("pressure::gauge_num", L.g.cells(),
-                 KOKKOS_LAMBDA(int i, int j, int k) { return w(i, j, k) * m(i, j, k) * p(i, j, k); });
-  s[1] = par_sum("pressure::gauge_den", L.g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { return w(i, j, k) * m(i, j, k); });
-  L.comm.sum(s, 2);
+  Real s[2];
+  repro::sums<2>(
+      L.comm, "pressure::gauge", L.g.cells(),
+      KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
+        t[0] = w(i, j, k) * m(i, j, k) * p(i, j, k);
+        t[1] = w(i, j, k) * m(i, j, k);
+      },
+      s);
   if (s[1] > 0) mg::shift_masked(L.g, s[0] / s[1], m, p);
 }
 

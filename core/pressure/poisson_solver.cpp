@@ -216,7 +216,7 @@ void PoissonSolver::restrict_to_coarse_levels() {
   } else {
     kappa_w_ = L0.mask;
   }
-  weight_sum_ = L0.comm.sum(mg::dot(L0.g, kappa_w_, L0.mask));
+  weight_sum_ = global_dot(L0.comm, L0.g, kappa_w_, L0.mask);
 }
 
 }  // namespace drum::pressure

@@ -84,6 +84,10 @@ struct MgLevel {
   ScalarField wfar[3];       // operator-dependent prolongation weights from the next level
 };
 
+// sum a b over the interior cells of all ranks of c, the same bits on any
+// rank count (repro::sum; every global sum of this solver goes through it).
+Real global_dot(const LevelComm& c, const Grid& g, const ScalarField& a, const ScalarField& b);
+
 class PoissonSolver {
  public:
   // The block of d (any ghost depth >= 1); distributed levels exchange through
