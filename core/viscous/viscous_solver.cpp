@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/par_for.hpp"
+#include "core/viscous/global_dot.hpp"
 
 namespace drum::viscous {
 
@@ -323,7 +324,7 @@ const FaceField& ViscousSolver::precondition(const FaceField& v) {
   return L.x;
 }
 
-Real ViscousSolver::norm(const FaceField& x) const { return std::sqrt(dec_.sum(dot(lv_[0].g, x, x))); }
+Real ViscousSolver::norm(const FaceField& x) const { return std::sqrt(global_dot(dec_, lv_[0].g, x, x)); }
 
 void ViscousSolver::to_deviation(const FaceField& u, const FaceField& rhs) {
   const Grid& g = lv_[0].g;
@@ -357,7 +358,7 @@ Real ViscousSolver::gmres_cycle(Real tol_abs, int max_it, int& it) {
     ScopedRegion region("viscous::krylov");
     op_apply(0, z, w_);
     for (int i = 0; i <= j; ++i) {
-      const Real hij = dec_.sum(dot(g, w_, V_[i]));
+      const Real hij = global_dot(dec_, g, w_, V_[i]);
       H[i + j * (m + 1)] = hij;
       axpby(g, -hij, V_[i], 1, w_);
     }
