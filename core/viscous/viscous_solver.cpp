@@ -205,6 +205,8 @@ void ViscousSolver::set_dt(Real dt) {
       for (int f = 0; f < L.g.dim; ++f) {
         dec_.exchange(L.c.inv_diag[f], L.g, f);  // the neighbours across a block edge: same set on any rank count
         mark_stiff(L.g, L.c, f, opt_.stiff_ratio, L.stiff[f], grow);
+        if (opt_.wall_layers > 0)
+          mark_wall_band(L.g, L.c, f, opt_.wall_layers, opt_.wall_band, Real(10), L.stiff[f], grow);
         if (opt_.assembled)
           for (int c = 0; c < 2; ++c) L.stiff_count[f][c] = list_faces(L.g, f, c, L.stiff[f], L.stiff_list[f][c]);
       }
@@ -407,11 +409,27 @@ void ViscousSolver::update_solution(const std::vector<Real>& y, int j) {
   exchange(xk_, g);
 }
 
+// xk_ = c xk_ with c = (A x, b') / (A x, A x), the least-squares multiple of
+// the caller's deviation: its residual is at most that of the guess (c = 1)
+// and of the rigid rotation (c = 0), and c is continuous in the inputs (no
+// switch that could fall differently on 1 and 2 ranks). In a stiff plug
+// (dt eta / (rho h^2) ~ 1e3) a guess that is not yet rigid carries a viscous
+// force eta lap(x) of ~50 ||rhs|| (santos 3D step 2), c then goes to ~0.
+void ViscousSolver::scale_guess() {
+  const Grid& g = lv_[0].g;
+  op_apply(0, xk_, w_);
+  const Real ww = global_dot(dec_, g, w_, w_), wb = global_dot(dec_, g, w_, bk_);
+  const Real c = ww > 0 ? wb / ww : Real(0);
+  axpby(g, 0, w_, c, xk_);  // every face with its ghosts: xk_ stays exchanged
+  last_guess_scale_ = c;
+}
+
 // xk_ = the deviation of the caller's guess, or that plus the last
 // increment when it has the smaller residual; rk_ its residual, returns its
 // norm. incr_ keeps the caller's guess (solve() turns it into the increment).
 Real ViscousSolver::initial_guess(Real dt) {
   const Grid& g = lv_[0].g;
+  if (opt_.scaled_guess) scale_guess();
   op_residual(0, xk_, bk_, rk_);
   Real res = norm(rk_);
   if (!opt_.guess) return res;
@@ -462,7 +480,8 @@ SolveStats ViscousSolver::solve(FaceField& u, const FaceField& rhs, Real dt, Rea
   st.initial_residual = res / scale;
   trace_scale_ = scale;
   if (opt_.trace && dec_.rank() == 0)
-    std::fprintf(stderr, "viscous trace: dt %.4e initial %.3e (|rhs| %.3e)\n", dt, st.initial_residual, scale);
+    std::fprintf(stderr, "viscous trace: dt %.4e initial %.3e (|rhs| %.3e, guess scale %.3e)\n", dt,
+                 st.initial_residual, scale, last_guess_scale_);
   while (res / scale > tol && st.iterations < max_cycles) {
     const int m = std::min(opt_.restart, max_cycles - st.iterations);
     res = gmres_cycle(tol * scale, m, st.iterations);

@@ -73,6 +73,14 @@ struct ViscousOptions {
   // 36 -> 15 at N = 128).
   int stiff_sweeps = 16;
   Real stiff_ratio = 2;
+  // Boundary relaxation: the faces closer than wall_layers h (along the grid
+  // axes) to the walls in wall_band (1 drum disc, 2 box sides, 3 both) whose
+  // row is viscous-dominated (diag > 10 rho_f / dt) join the stiff faces of
+  // the local relaxation; 0 = none. Default: 5 h at the box sides (the 3D
+  // half drum's symmetry plane and end wall, where the bed's residual stays:
+  // santos 3D 64 step 2: 16 -> 14 cycles; docs/viscous.md "Session 9").
+  Real wall_layers = 5;
+  int wall_band = 2;
   int stiff_levels = 1;  // the finest levels that get it (coarse levels are mostly stiff faces)
   // Assembled, finest level: block Gauss-Seidel passes over the edges (2D:
   // the cell corners; 3D: the edges of all three orientations) touching a
@@ -93,6 +101,10 @@ struct ViscousOptions {
   // 2 ranks (run_outputs: 9.7e-9 against 1e-9 allowed); it saved 0.4 of
   // 10 cycles per step.
   int guess = 0;
+  // 1: start from c (u - Omega x r), the multiple c of the caller's
+  // deviation with the smallest residual (one apply and two dots per solve;
+  // docs/viscous.md "Session 9"); 0: from the caller's u as given.
+  int scaled_guess = 1;
   // 1: rank 0 prints every solve's relative residual per iteration (stderr;
   // the diagnosis of hard steps, docs/viscous.md).
   int trace = 0;
@@ -123,6 +135,7 @@ class ViscousSolver {
   const ViscousCoef& coef(int l) const { return lv_[l].c; }
   const FaceField& wall_motion() const { return urig_; }
   long unknowns() const { return unknowns_; }  // global count of unknown faces
+  Real guess_scale() const { return last_guess_scale_; }  // c of the last solve's scaled guess (1 when off)
   int krylov_vectors() const { return int(V_.size() + Z_.size()); }  // face vectors of the Krylov bases held
 
  private:
@@ -144,6 +157,7 @@ class ViscousSolver {
   FaceField urig_, xk_, bk_, rk_, w_;
   FaceField incr_;  // the last solve's increment (ViscousOptions::guess)
   Real dt_prev_ = 0;
+  Real last_guess_scale_ = 1;
   Real trace_scale_ = 1;  // ||rhs|| of the solve being traced
   std::vector<FaceField> V_, Z_;
   long unknowns_ = 0;
@@ -164,6 +178,7 @@ class ViscousSolver {
   Real gmres_cycle(Real tol_abs, int max_it, int& it);
   void update_solution(const std::vector<Real>& y, int j);
   Real initial_guess(Real dt);
+  void scale_guess();
 };
 
 }  // namespace drum::viscous

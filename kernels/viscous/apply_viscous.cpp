@@ -95,4 +95,21 @@ long mark_stiff(const Grid& g, const ViscousCoef& c, int f, Real ratio, const In
   }));
 }
 
+long mark_wall_band(const Grid& g, const ViscousCoef& c, int f, Real layers, int which, Real visc_ratio,
+                    const IntField& mask, int grow) {
+  const ScalarField d = c.inv_diag[f], rho = c.rho_f[f];
+  const IntField act = c.act[f];
+  const WallSpec w = c.walls;
+  const Real inv_dt = c.inv_dt;
+  const Range3 r = g.faces(f).grown(grow, {{1, 1, g.dim == 3 ? 1 : 0}});
+  return long(par_sum("viscous::mark_wall_band", r, KOKKOS_LAMBDA(const int i, const int j, const int k) {
+    if (!act(i, j, k) || mask(i, j, k)) return Real(0);
+    // viscous-dominated row: diag > visc_ratio rho / dt
+    if (!(d(i, j, k) * visc_ratio * rho(i, j, k) * inv_dt < 1)) return Real(0);
+    if (!(wall_axis_distance(w, f, i, j, k, which) < layers)) return Real(0);
+    mask(i, j, k) = 1;
+    return Real(1);
+  }));
+}
+
 }  // namespace drum::viscous

@@ -60,6 +60,13 @@ void smooth_colour_masked(const Grid& g, const ViscousCoef& c, const FaceField& 
 // grow: also the first `grow` ghost layers (the corner blocks read them; needs
 // ng >= grow + 1).
 long mark_stiff(const Grid& g, const ViscousCoef& c, int f, Real ratio, const IntField& mask, int grow = 0);
+// Adds to mask the active faces of family f closer than `layers` (units of
+// h, along the grid axes: wall_axis_distance, `which` boundaries) to a wall
+// whose row is viscous-dominated (diag > visc_ratio rho_f / dt); returns the
+// count added. From global indices and exchanged coefficients: the same set
+// on any rank count.
+long mark_wall_band(const Grid& g, const ViscousCoef& c, int f, Real layers, int which, Real visc_ratio,
+                    const IntField& mask, int grow = 0);
 
 void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceField& r, const ViscousCoef& coarse,
                        const FaceField& b);

@@ -88,4 +88,26 @@ KOKKOS_INLINE_FUNCTION Real wall_theta(const WallSpec& s, int f, int i, int j, i
   return kmath::min(th, kmath::max(kmath::min(v, Real(1)), guard));
 }
 
+// Distance from the centre of face (i, j, k) of family f to the nearest
+// boundary along the grid axes, in units of h and not capped (the band of
+// ViscousOptions::wall_layers): which & 1 the drum disc (x, y), which & 2 the
+// box sides (either end, any kind). Large where neither applies.
+KOKKOS_INLINE_FUNCTION Real wall_axis_distance(const WallSpec& s, int f, int i, int j, int k, int which) {
+  const Grid& g = s.g;
+  const int idx[3] = {i, j, k};
+  Real d = Real(1e30);
+  for (int a = 0; a < g.dim; ++a) {
+    if ((which & 2) && has_box_sides(s, a)) {
+      const Real x = index_centre(a, f, g.global_index(a, idx[a]));
+      d = kmath::min(d, kmath::min(x, s.hi[a] - x));
+    }
+    if ((which & 1) && s.drum && a < 2) {
+      const Real dx = wall_face_coord(g, f, 0, i) - s.cx, dy = wall_face_coord(g, f, 1, j) - s.cy;
+      const Real t = a == 0 ? dy : dx, p = a == 0 ? dx : dy;
+      d = kmath::min(d, (wall_half_chord(s.R, t) - kmath::fabs(p)) / g.h);
+    }
+  }
+  return d;
+}
+
 }  // namespace drum::viscous

@@ -49,6 +49,9 @@ viscous::ViscousOptions env_options() {
   o.stiff_levels = ienv("V_STIFF_LEVELS", o.stiff_levels);
   o.assembled = ienv("V_ASSEMBLED", o.assembled);
   o.guess = ienv("V_GUESS", o.guess);
+  o.scaled_guess = ienv("V_SCALED", o.scaled_guess);
+  o.wall_layers = renv("V_WALL_LAYERS", o.wall_layers);
+  o.wall_band = ienv("V_WALL_BAND", o.wall_band);
   o.flexible = ienv("V_FLEXIBLE", o.flexible);
   o.trace = ienv("V_TRACE", o.trace);
   o.corner_sweeps = ienv("V_CORNER", o.corner_sweeps);
