@@ -48,10 +48,12 @@ Real PoissonSolver::masked_mean(int l, const ScalarField& v) const {
 void PoissonSolver::coarse_solve(int l) {
   MgLevel& L = levels_[l];
   const Grid& g = L.g;
-  if (singular_) mg::shift_masked(g, masked_mean(l, L.b), L.mask, L.b);
-  mg::set_zero(g, L.x);
+  // b stays as it is (an F-cycle visits this level twice with the same b):
+  // the projection acts on the residual copy r.
   Kokkos::deep_copy(L.r, L.b);
-  Real bb = global_dot(L.comm, g, L.b, L.b);
+  if (singular_) mg::shift_masked(g, masked_mean(l, L.r), L.mask, L.r);
+  mg::set_zero(g, L.x);
+  Real bb = global_dot(L.comm, g, L.r, L.r);
   if (!(bb > 0)) return;
   mg::diag_scale(g, L.A, L.r, cz_);
   Kokkos::deep_copy(cp_, cz_);
@@ -79,17 +81,18 @@ void PoissonSolver::cycle(int l, CycleType type) {
   MgLevel& L = levels_[l];
   if (!L.comm.member()) return;
   if (l + 1 == int(levels_.size())) { coarse_solve(l); return; }
-  if (L.gather_next) {  // residual to rank 0, cycle there, correction back
-    L.comm.exchange(L.g, L.x);
-    poisson::compute_residual(L.g, L.A, L.x, L.b, L.r);
+  if (L.gather_next) {
+    // Level l moves to rank 0 whole (the same grid, level l + 1 there): b
+    // and x go there, the cycle runs on them, x comes back. One rank runs
+    // the same operations on the same numbers at level l, so the result is
+    // the same bits on any rank count (a correction from the residual would
+    // differ by round-off, and an F-cycle's second visit to a coarsest level
+    // solves from zero on one rank).
     MgLevel& C = levels_[l + 1];
-    L.agg.gather(L.r, C.b, -1);
-    if (C.comm.member()) {
-      mg::set_zero(C.g, C.x);
-      cycle(l + 1, type);
-    }
-    L.agg.scatter(C.x, L.scatter_tmp);
-    mg::axpy(L.g, 1, L.scatter_tmp, L.x);
+    L.agg.gather(L.b, C.b, -1);
+    L.agg.gather(L.x, C.x, -1);
+    if (C.comm.member()) cycle(l + 1, type);
+    L.agg.scatter(C.x, L.x);
     return;
   }
   MgLevel& C = levels_[l + 1];

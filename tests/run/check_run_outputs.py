@@ -194,7 +194,7 @@ with tempfile.TemporaryDirectory() as tmp:
         for k in a[0]:
             d = float(np.max(np.abs(a[0][k] - b[0][k]))) / max(1e-300, float(np.max(np.abs(a[0][k]))))
             print(f"1 vs 2 ranks: {k} max relative difference {d:.3g}")
-            expect(d <= 1e-9, f"1 and 2 ranks differ in {k} by {d:.3g} (relative to its max)")
+            expect(d <= 1e-13, f"1 and 2 ranks differ in {k} by {d:.3g} (relative to its max)")
 
     # Restart to a later end: it continues the run (it does not start over).
     later = os.path.join(tmp, "later")
