@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/par_for.hpp"
+#include "core/repro_sum.hpp"
 #include "core/pressure/bench_metric.hpp"
 #include "kernels/rheology/barker_gray.hpp"
 #include "kernels/rheology/strain_rate.hpp"
@@ -365,9 +366,20 @@ void Stepper::advect(Real dt, StepStats& out) {
     const Real w = s_.dec->sum(sums[0]), wp = s_.dec->sum(sums[1]);
     in.air_gauge = w > 0 ? wp / w : Real(0);
   } else if (in.mode != momentum::EmptiedMode::reset) {
+    // The sums of momentum::air_potential_sums as repro::sums (the same bits
+    // on any rank count: core/repro_sum.hpp).
     Real sums[2];
-    momentum::air_potential_sums(s_.local(), alpha_old_, s_.geom.kappa, phi_, kAirAlpha, sums);
-    const Real w = s_.dec->sum(sums[0]), wphi = s_.dec->sum(sums[1]);
+    const ScalarField a = alpha_old_, kap = s_.geom.kappa, ph = phi_;
+    const bool cut = kap.size() > 0;
+    const Real tol = kAirAlpha;
+    repro::sums<2>(
+        *s_.dec, "stepper::air_potential", s_.local().cells(),
+        KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
+          t[0] = a(i, j, k) <= tol ? (cut ? kap(i, j, k) : Real(1)) : Real(0);
+          t[1] = a(i, j, k) <= tol ? t[0] * ph(i, j, k) : Real(0);
+        },
+        sums);
+    const Real w = sums[0], wphi = sums[1];
     in.phi_air = w > 0 ? wphi / w : Real(0);
   }
   out.emptied = long(s_.dec->sum(Real(momentum::relax_emptied_pressure(s_.local(), in, st.p))));
