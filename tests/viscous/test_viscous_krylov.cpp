@@ -59,6 +59,9 @@ TEST_CASE("viscous: GMRES with one basis = FGMRES to round-off, same iterations,
     auto dec = drum_decomposition(MPI_COMM_WORLD, dim, N, p.R, N / 2);
     ViscousOptions gm, fg;
     fg.flexible = 1;
+    // N = 16, nz = 8: the box-side band (5 h from each z plane) would cover the
+    // whole bed and solve it in 3 cycles; the basis needs a few more.
+    gm.wall_layers = fg.wall_layers = 0;
     const KrylovRun a = bed_solve(*dec, p, gm), b = bed_solve(*dec, p, fg);
     const Real d = max_diff(*dec, a.u, b.u), scale = max_abs(*dec, b.u);
     if (dec->rank() == 0)
