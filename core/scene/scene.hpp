@@ -75,8 +75,9 @@ struct Scene {
   struct Solver {
     Real poisson_tol = 1e-8;  // relative residual
     Real viscous_tol = 1e-8;  // relative residual
+    bool vof_open_polygon = false;  // drum: PLIC in the open part of a cut cell (docs/vof.md)
     int picard = 0;           // extra Picard passes on the lagged viscosity
-    std::string emptied_pressure = "keep";  // p^n of cells the VoF emptied: keep, reset, air or scale (docs/stepper.md)
+    std::string emptied_pressure = "air";  // p^n of cells the VoF emptied: keep, reset, air, scale or blend (docs/stepper.md)
     // The solvers' own defaults (test_scene_solver_keys checks they agree
     // with StepperOptions and viscous::ViscousOptions); docs/viscous.md.
     int poisson_max_iterations = 200;

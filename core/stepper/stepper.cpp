@@ -36,6 +36,7 @@ StepperOptions stepper_options(const Scene& scene) {
   o.start_rotating = scene.init.motion == "solid-body";
   o.picard = scene.solver.picard;
   o.emptied_pressure = emptied_mode(scene.solver.emptied_pressure);
+  o.vof_open_polygon = scene.solver.vof_open_polygon;
   o.poisson_max_iterations = scene.solver.poisson_max_iterations;
   o.viscous_max_cycles = scene.solver.viscous_max_cycles;
   o.viscous.pre_sweeps = o.viscous.post_sweeps = scene.solver.viscous_sweeps;
@@ -74,8 +75,10 @@ namespace {
 // Drum: the rectangle PLIC. The open-polygon path (VofAdvector(dec, geom))
 // gives better default-scene results but 1 and 2 ranks differ by 1e-6 in
 // alpha after 0.3 s (docs/vof.md "Small cut cells"), so it stays opt-in.
-vof::VofAdvector make_vof(const DrumSetup& s) {
-  return s.box ? vof::VofAdvector(*s.dec) : vof::VofAdvector(*s.dec, s.geom.kappa, s.geom.aperture);
+vof::VofAdvector make_vof(const DrumSetup& s, bool open_polygon) {
+  if (s.box) return vof::VofAdvector(*s.dec);
+  if (open_polygon) return vof::VofAdvector(*s.dec, s.geom);
+  return vof::VofAdvector(*s.dec, s.geom.kappa, s.geom.aperture);
 }
 
 // The viscous solve is for w, which vanishes on every no-slip wall: its
@@ -100,7 +103,7 @@ pressure::BoxBoundary poisson_boundary(const DrumSetup& s) {
 }  // namespace
 
 Stepper::Stepper(DrumSetup& s, const StepperOptions& opt, const rheology::MixtureParams& mix, Real omega)
-    : s_(s), opt_(opt), mix_(mix), omega_(s.box ? Real(0) : omega), vof_(make_vof(s)),
+    : s_(s), opt_(opt), mix_(mix), omega_(s.box ? Real(0) : omega), vof_(make_vof(s, opt.vof_open_polygon)),
       visc_(*s.dec, viscous_domain(s), opt.viscous) {
   const Grid& g = s.local();
   pressure::MgOptions mg;

@@ -64,11 +64,14 @@ struct StepperOptions {
   bool consistent_transport = true;
   int picard = 0;  // extra predictor solves per step with eta recomputed from w* (solver.picard)  // momentum carried with the VoF mass fluxes (false: advective form)
   // p^n of the cells the VoF step emptied (solver.emptied_pressure, docs/stepper.md).
-  momentum::EmptiedMode emptied_pressure = momentum::EmptiedMode::keep;
+  momentum::EmptiedMode emptied_pressure = momentum::EmptiedMode::air;
+  // Drum: the PLIC plane of a cut cell in its open polygon (solver.vof_open_polygon,
+  // docs/vof.md "Cut cells"); false: in the whole rectangular cell.
+  bool vof_open_polygon = false;
   viscous::ViscousOptions viscous;  // multigrid/FGMRES settings of the predictor solve (docs/viscous.md)
 };
 StepperOptions stepper_options(const Scene& scene);
-momentum::EmptiedMode emptied_mode(const std::string& name);  // keep | reset | air | scale
+momentum::EmptiedMode emptied_mode(const std::string& name);  // keep | reset | air | scale | blend
 rheology::MixtureParams mixture_params(const Scene& scene);
 
 class Stepper {

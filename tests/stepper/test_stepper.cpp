@@ -174,6 +174,8 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   const viscous::ViscousOptions vo{};
   const StepperOptions d = stepper_options(santos_2d(32, 1.45, 0.314));
   CHECK(d.poisson_max_iterations == so.poisson_max_iterations);
+  CHECK(d.emptied_pressure == so.emptied_pressure);
+  CHECK(d.vof_open_polygon == so.vof_open_polygon);
   CHECK(d.viscous_max_cycles == so.viscous_max_cycles);
   CHECK(d.viscous.pre_sweeps == vo.pre_sweeps);
   CHECK(d.viscous.post_sweeps == vo.post_sweeps);
@@ -193,7 +195,8 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
                             {"solver.viscous_restart", "12"},
                             {"solver.viscous_odd_coarsening", "false"},
                             {"solver.viscous_side_transfer", "false"},
-                            {"solver.viscous_plane_shear", "false"}};
+                            {"solver.viscous_plane_shear", "false"},
+                            {"solver.vof_open_polygon", "true"}};
   const StepperOptions s = stepper_options(load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR)));
   CHECK(s.poisson_max_iterations == 77);
   CHECK(s.viscous_max_cycles == 9);
@@ -205,4 +208,5 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(s.viscous.odd_coarsening == 0);
   CHECK(s.viscous.side_transfer == 0);
   CHECK(s.viscous.plane_shear == 0);
+  CHECK(s.vof_open_polygon);
 }

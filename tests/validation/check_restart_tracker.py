@@ -2,16 +2,17 @@
 """A restarted run keeps the angle tracker's figures (issue 6, docs/diagnostics.md).
 
 For two short 2D runs at 16 cells -- santos at 1.45 rad/s for 5 s and
-balmforth at 0.4 rad/s for 8 s, both with an angle oscillation the tracker
-detects (theta_start, theta_stop, period; the santos one is the rolling
-surface's jitter, which the classifier's rigid-rise test rejects) --
+balmforth at 0.4 rad/s for 8 s (the slumping oscillation the tracker
+detects: theta_start, theta_stop, period; santos rolls with a steady
+surface, its window figures angle and std are what it checks) --
 1. the uninterrupted run is the reference;
 2. the same run stopped by SIGTERM once its checkpoint has passed half the
    reference's steps, then `--restart DIR --out DIR` to the end: the summary
    figures of the tracker (angle_deg, angle_std_deg, steady, theta_start_deg,
    theta_stop_deg, period, regime) equal the reference bit for bit (the
    restart is bitwise and the tracker replays timeseries.csv), and the
-   reference holds non-trivial values (an oscillation in both), so
+   reference holds non-trivial values (window figures in both, an
+   oscillation in balmforth), so
    a tracker restarted empty would fail (its window would start at the
    restart);
 3. a restart of the finished run (nothing left to run) rewrites the same
@@ -99,7 +100,11 @@ def check(name, args, tmp):
 def main():
     with tempfile.TemporaryDirectory(prefix="drum_restart_tracker_") as tmp:
         a = check("santos", CASES["santos"], tmp)
-        expect(a["theta_start_deg"] is not None, f"santos reference has an oscillation ({a['theta_start_deg']})")
+        # The rolling santos surface is steady (solver.emptied_pressure = air
+        # removed the jitter the tracker used to see): its window figures
+        # must be there; balmforth carries the oscillation.
+        expect(a["angle_deg"] is not None and a["angle_std_deg"] is not None,
+               f"santos reference has window figures (angle {a['angle_deg']}, std {a['angle_std_deg']})")
         b = check("balmforth", CASES["balmforth"], tmp)
         expect(b["theta_start_deg"] is not None and b["period"] is not None,
                f"balmforth reference oscillates (theta_start {b['theta_start_deg']}, period {b['period']})")
