@@ -7,6 +7,7 @@
 
 #include "core/par_for.hpp"
 #include "core/repro_sum.hpp"
+#include "kernels/momentum/emptied_point.hpp"
 #include "core/pressure/bench_metric.hpp"
 #include "kernels/rheology/barker_gray.hpp"
 #include "kernels/rheology/strain_rate.hpp"
@@ -369,8 +370,7 @@ void Stepper::advect(Real dt, StepStats& out) {
     const Real w = s_.dec->sum(sums[0]), wp = s_.dec->sum(sums[1]);
     in.air_gauge = w > 0 ? wp / w : Real(0);
   } else if (in.mode != momentum::EmptiedMode::reset) {
-    // The sums of momentum::air_potential_sums as repro::sums (the same bits
-    // on any rank count: core/repro_sum.hpp).
+    // As repro::sums: the same bits on any rank count (core/repro_sum.hpp).
     Real sums[2];
     const ScalarField a = alpha_old_, kap = s_.geom.kappa, ph = phi_;
     const bool cut = kap.size() > 0;
@@ -378,8 +378,7 @@ void Stepper::advect(Real dt, StepStats& out) {
     repro::sums<2>(
         *s_.dec, "stepper::air_potential", s_.local().cells(),
         KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
-          t[0] = a(i, j, k) <= tol ? (cut ? kap(i, j, k) : Real(1)) : Real(0);
-          t[1] = a(i, j, k) <= tol ? t[0] * ph(i, j, k) : Real(0);
+          momentum::air_potential_terms(a(i, j, k), cut ? kap(i, j, k) : Real(1), ph(i, j, k), tol, t);
         },
         sums);
     const Real w = sums[0], wphi = sums[1];

@@ -22,6 +22,14 @@ KOKKOS_INLINE_FUNCTION Real emptied_loss(Real a_old, Real a_new, Real a_w, Real 
   return g * h;
 }
 
+// air's gauge terms of one cell: w and w Phi where alpha <= air_alpha (the
+// cells pure air at step n), w = its open fraction (1 in a box); the caller
+// sums them over all ranks (the stepper: repro::sums) for <Phi>_air.
+KOKKOS_INLINE_FUNCTION void air_potential_terms(Real alpha, Real open, Real phi, Real air_alpha, Real* t) {
+  t[0] = alpha <= air_alpha ? open : Real(0);
+  t[1] = alpha <= air_alpha ? open * phi : Real(0);
+}
+
 // The air-ness weight of blend's gauge: 1 in pure air, 0 from alpha = a_w up.
 KOKKOS_INLINE_FUNCTION Real air_weight(Real alpha, Real a_w) {
   return alpha < a_w ? Real(1) - (alpha > 0 ? alpha : Real(0)) / a_w : Real(0);

@@ -29,19 +29,6 @@
 
 namespace drum::momentum {
 
-void air_potential_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
-                        Real air_alpha, Real sums[2]) {
-  const ScalarField a = alpha, kap = kappa, ph = phi;
-  const bool cut = kappa.size() > 0;
-  const Real tol = air_alpha;
-  sums[0] = par_sum("momentum::air_weight", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
-    return a(i, j, k) <= tol ? (cut ? kap(i, j, k) : Real(1)) : Real(0);
-  });
-  sums[1] = par_sum("momentum::air_potential", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
-    return a(i, j, k) <= tol ? (cut ? kap(i, j, k) : Real(1)) * ph(i, j, k) : Real(0);
-  });
-}
-
 void air_gauge_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
                     const ScalarField& p, Real rho_air, Real air_alpha, Real sums[2]) {
   const ScalarField a = alpha, kap = kappa, ph = phi, pp = p;

@@ -81,7 +81,7 @@ void face_density(const Grid& g, const ScalarField& rho, const FaceField& rho_f,
 // reset it to the air gauge 0, set it to the air at rest rho_air (Phi -
 // phi_air), or scale its excess over that air value by alpha^{n+1}/alpha^n
 // where alpha fell. alpha_old: alpha^n; phi_air: <Phi> over the pure-air
-// cells of alpha^n (air_potential_sums, reduced by the caller).
+// cells of alpha^n (air_potential_terms of emptied_point.hpp, summed by the caller).
 // blend (continuous in alpha^n and alpha^{n+1}, no threshold): p = p_air +
 // (1 - L) (p^n - p_air), p_air = rho_air Phi + air_gauge, L of emptied_point.hpp.
 enum class EmptiedMode { keep, reset, air, scale, blend };
@@ -95,10 +95,6 @@ struct EmptiedInputs {
 // Returns the block's emptied cells (alpha^n > air_alpha >= alpha^{n+1});
 // interior cells only, the caller exchanges p.
 long relax_emptied_pressure(const Grid& g, const EmptiedInputs& in, const ScalarField& p);
-// The block's sums of w and w Phi over cells with alpha <= air_alpha, w =
-// kappa (1 when kappa is empty: a box).
-void air_potential_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
-                        Real air_alpha, Real sums[2]);
 // blend's gauge: the block's sums of s and s (p - rho_air Phi), s = kappa
 // max(0, 1 - alpha / air_alpha) (kappa = 1 in a box), continuous in alpha.
 void air_gauge_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
