@@ -4,17 +4,6 @@
 
 namespace drum::viscous {
 
-Real dot(const Grid& g, const FaceField& a, const FaceField& b) {
-  Real s = 0;
-  for (int f = 0; f < g.dim; ++f) {
-    const ScalarField af = a[f], bf = b[f];
-    s += par_sum("viscous::dot", g.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
-      return af(i, j, k) * bf(i, j, k);
-    });
-  }
-  return s;
-}
-
 void set_zero(const Grid& g, const FaceField& x) {
   for (int f = 0; f < g.dim; ++f) Kokkos::deep_copy(x[f], Real(0));
 }

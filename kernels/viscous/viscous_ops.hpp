@@ -107,9 +107,8 @@ void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st,
 void smooth_list(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                  const FaceField& b, int f, const View1<int>& list, int count);
 
-// Vector kernels; sums run over the OWNED faces (cells() range per family,
-// each shared face counted once) and are local partial sums.
-Real dot(const Grid& g, const FaceField& a, const FaceField& b);
+// Vector kernels (the global dot of face fields is viscous::global_dot,
+// core/viscous/global_dot.hpp: a reproducible sum over all ranks).
 void set_zero(const Grid& g, const FaceField& x);
 // y = a x + b y over all stored faces.
 void axpby(const Grid& g, Real a, const FaceField& x, Real b, const FaceField& y);
