@@ -364,25 +364,25 @@ void Stepper::advect(Real dt, StepStats& out) {
   in.mode = opt_.emptied_pressure;
   in.air_alpha = kAirAlpha;
   in.rho_air = mix_.rho_air;
-  if (in.mode == momentum::EmptiedMode::blend) {
-    Real sums[2];
-    momentum::air_gauge_sums(s_.local(), alpha_old_, s_.geom.kappa, phi_, st.p, mix_.rho_air, kAirAlpha, sums);
-    const Real w = s_.dec->sum(sums[0]), wp = s_.dec->sum(sums[1]);
-    in.air_gauge = w > 0 ? wp / w : Real(0);
-  } else if (in.mode != momentum::EmptiedMode::reset) {
+  if (in.mode != momentum::EmptiedMode::reset) {
     // As repro::sums: the same bits on any rank count (core/repro_sum.hpp).
+    // air: <Phi> over the pure-air cells of alpha^n; blend: its continuous
+    // gauge <p^n - rho_air Phi> (emptied_point.hpp).
     Real sums[2];
-    const ScalarField a = alpha_old_, kap = s_.geom.kappa, ph = phi_;
-    const bool cut = kap.size() > 0;
-    const Real tol = kAirAlpha;
+    const ScalarField a = alpha_old_, kap = s_.geom.kappa, ph = phi_, pp = st.p;
+    const bool cut = kap.size() > 0, blend = in.mode == momentum::EmptiedMode::blend;
+    const Real tol = kAirAlpha, r = mix_.rho_air;
     repro::sums<2>(
-        *s_.dec, "stepper::air_potential", s_.local().cells(),
+        *s_.dec, "stepper::air_gauge", s_.local().cells(),
         KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
-          momentum::air_potential_terms(a(i, j, k), cut ? kap(i, j, k) : Real(1), ph(i, j, k), tol, t);
+          const Real open = cut ? kap(i, j, k) : Real(1);
+          if (blend) momentum::air_gauge_terms(a(i, j, k), open, pp(i, j, k), ph(i, j, k), r, tol, t);
+          else momentum::air_potential_terms(a(i, j, k), open, ph(i, j, k), tol, t);
         },
         sums);
-    const Real w = sums[0], wphi = sums[1];
-    in.phi_air = w > 0 ? wphi / w : Real(0);
+    const Real mean = sums[0] > 0 ? sums[1] / sums[0] : Real(0);
+    if (blend) in.air_gauge = mean;
+    else in.phi_air = mean;
   }
   out.emptied = long(s_.dec->sum(Real(momentum::relax_emptied_pressure(s_.local(), in, st.p))));
   s_.dec->exchange(st.p);

@@ -35,4 +35,14 @@ KOKKOS_INLINE_FUNCTION Real air_weight(Real alpha, Real a_w) {
   return alpha < a_w ? Real(1) - (alpha > 0 ? alpha : Real(0)) / a_w : Real(0);
 }
 
+// blend's gauge terms of one cell: s and s (p - rho_air Phi), s = open
+// air_weight(alpha, a_w), each continuous in alpha; the caller sums them over
+// all ranks (the stepper: repro::sums) for C = <p^n - rho_air Phi>_air.
+KOKKOS_INLINE_FUNCTION void air_gauge_terms(Real alpha, Real open, Real p, Real phi, Real rho_air, Real a_w,
+                                            Real* t) {
+  const Real s = open * air_weight(alpha, a_w);
+  t[0] = s;
+  t[1] = s > 0 ? s * (p - rho_air * phi) : Real(0);
+}
+
 }  // namespace drum::momentum

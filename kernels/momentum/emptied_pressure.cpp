@@ -29,20 +29,6 @@
 
 namespace drum::momentum {
 
-void air_gauge_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
-                    const ScalarField& p, Real rho_air, Real air_alpha, Real sums[2]) {
-  const ScalarField a = alpha, kap = kappa, ph = phi, pp = p;
-  const bool cut = kappa.size() > 0;
-  const Real a_w = air_alpha, r = rho_air;
-  sums[0] = par_sum("momentum::air_gauge_weight", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
-    return (cut ? kap(i, j, k) : Real(1)) * air_weight(a(i, j, k), a_w);
-  });
-  sums[1] = par_sum("momentum::air_gauge", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
-    const Real s = (cut ? kap(i, j, k) : Real(1)) * air_weight(a(i, j, k), a_w);
-    return s > 0 ? s * (pp(i, j, k) - r * ph(i, j, k)) : Real(0);
-  });
-}
-
 namespace {
 
 // blend: every cell, continuous in both alphas; counts the cells that held

@@ -89,16 +89,12 @@ struct EmptiedInputs {
   ScalarField alpha_old, alpha_new, phi;
   EmptiedMode mode = EmptiedMode::air;
   Real air_alpha = 1e-6, rho_air = 0, phi_air = 0;
-  Real air_gauge = 0;      // blend: <p^n - rho_air Phi>_air (air_gauge_sums)
+  Real air_gauge = 0;      // blend: <p^n - rho_air Phi>_air (air_gauge_terms, summed by the caller)
   Real blend_alpha = 0.1;  // blend: cells ending above it keep p^n bit for bit
 };
 // Returns the block's emptied cells (alpha^n > air_alpha >= alpha^{n+1});
 // interior cells only, the caller exchanges p.
 long relax_emptied_pressure(const Grid& g, const EmptiedInputs& in, const ScalarField& p);
-// blend's gauge: the block's sums of s and s (p - rho_air Phi), s = kappa
-// max(0, 1 - alpha / air_alpha) (kappa = 1 in a box), continuous in alpha.
-void air_gauge_sums(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ScalarField& phi,
-                    const ScalarField& p, Real rho_air, Real air_alpha, Real sums[2]);
 
 void momentum_rhs(const Grid& g, const PredictorInputs& in, Real dt, const FaceField& rhs);
 // (for the initial pressure: the projection of a gives the p that balances it)

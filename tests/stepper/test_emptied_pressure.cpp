@@ -12,6 +12,7 @@
 
 #include "core/scene/scene.hpp"
 #include "core/stepper/stepper.hpp"
+#include "kernels/momentum/emptied_point.hpp"
 
 using namespace drum;
 
@@ -163,15 +164,17 @@ TEST_CASE("emptied pressure: blend's air gauge is p^n's own, from continuous wei
     ph(i, j, 0) = -9.81 * 0.01 * m;
     p(i, j, 0) = m < 4 ? rho_air * ph(i, j, 0) + C : 300 + 40 * m;
   }
-  Kokkos::deep_copy(c.a0, a);
-  Kokkos::deep_copy(c.phi, ph);
+  // The stepper sums these terms with repro::sums; the host sum of 8 cells
+  // checks the weights and the gauge.
   for (const Real shift : {0.0, 123.0}) {
-    auto ps = Kokkos::create_mirror_view(c.p);
-    Kokkos::deep_copy(ps, p);
-    for (int m = 0; m < 8; ++m) ps(ng + m % 4, ng + m / 4, 0) += shift;
-    Kokkos::deep_copy(c.p, ps);
-    Real sums[2];
-    momentum::air_gauge_sums(c.g, c.a0, ScalarField(), c.phi, c.p, rho_air, 1e-6, sums);
+    Real sums[2] = {0, 0};
+    for (int m = 0; m < 8; ++m) {
+      Real t[2];
+      const int i = ng + m % 4, j = ng + m / 4;
+      momentum::air_gauge_terms(a(i, j, 0), 1, p(i, j, 0) + shift, ph(i, j, 0), rho_air, 1e-6, t);
+      sums[0] += t[0];
+      sums[1] += t[1];
+    }
     CHECK(sums[0] == Approx(3.5 - 1e-11).epsilon(1e-14));
     CHECK(sums[1] / sums[0] == Approx(C + shift).epsilon(1e-14));
   }
