@@ -58,6 +58,10 @@ void transport_step(const Grid& g, const TransportInputs& in, int sub, int nsub,
       const Real Fm = Real(0.5) * (Mf(li, lj, lk) + Mf(i, j, k));
       Real div = Fp - Fm;
       Real mom = Fp * (Fp > 0 ? wc : w(i + fi, j + fj, k + fk)) - Fm * (Fm > 0 ? w(li, lj, lk) : wc);
+      // Mass and momentum entering (in, mom_in) and mass leaving (out).
+      Real out = kmath::max(Fp, Real(0)) - kmath::min(Fm, Real(0));
+      Real in = kmath::max(Fm, Real(0)) - kmath::min(Fp, Real(0));
+      Real mom_in = (Fm > 0 ? Fm * w(li, lj, lk) : Real(0)) - (Fp < 0 ? Fp * w(i + fi, j + fj, k + fk) : Real(0));
       for (int a = 0; a < dim; ++a) {
         if (a == f) continue;
         const int ai = a == 0, aj = a == 1, ak = a == 2;
@@ -66,10 +70,24 @@ void transport_step(const Grid& g, const TransportInputs& in, int sub, int nsub,
         const Real Gm = Real(0.5) * (Ma(i, j, k) + Ma(li, lj, lk));
         div += Gp - Gm;
         mom += Gp * (Gp > 0 ? wc : w(i + ai, j + aj, k + ak)) - Gm * (Gm > 0 ? w(i - ai, j - aj, k - ak) : wc);
+        out += kmath::max(Gp, Real(0)) - kmath::min(Gm, Real(0));
+        in += kmath::max(Gm, Real(0)) - kmath::min(Gp, Real(0));
+        mom_in += (Gm > 0 ? Gm * w(i - ai, j - aj, k - ak) : Real(0)) - (Gp < 0 ? Gp * w(i + ai, j + aj, k + ak) : Real(0));
       }
       const Real ma = m0 - t0 * div, mb = m0 - t1 * div, mend = m0 - div;
       const bool ok = mb > 0 && mend > Real(0.5) * mc && mend < 2 * mc;
-      wn(i, j, k) = ok ? (ma * wc - inv_n * mom) / mb : wc;
+      // The explicit upwind update is a convex combination of wc and the
+      // upwind neighbours only while a sub-step's outflow stays within the
+      // control volume's mass (ma >= out / n). The VoF's split sweeps can
+      // pass grains through an air cell within one step (in the x sweep, out
+      // in the y sweep): then the staggered volume between that cell and an
+      // air neighbour sees a throughput of 10-40 times its own mass with
+      // little net change (the corner of test_emptied_pressure.cpp: -351 m/s
+      // from |w| < 2.3 m/s in one step, docs/stepper.md). There the outflow
+      // is taken at the new value (implicit upwind), which keeps the convex
+      // combination: w_new = (ma wc + mom_in / n) / (ma + in / n).
+      const bool convex = ma * nsub >= out;
+      wn(i, j, k) = !ok ? wc : convex ? (ma * wc - inv_n * mom) / mb : (ma * wc + inv_n * mom_in) / (ma + inv_n * in);
     });
   }
 }
