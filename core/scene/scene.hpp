@@ -75,7 +75,7 @@ struct Scene {
   struct Solver {
     Real poisson_tol = 1e-8;  // relative residual
     Real viscous_tol = 1e-8;  // relative residual
-    bool vof_open_polygon = false;  // drum: PLIC in the open part of a cut cell (docs/vof.md)
+    bool vof_open_polygon = true;  // drum: PLIC in the open part of a cut cell (docs/vof.md)
     int picard = 0;           // extra Picard passes on the lagged viscosity
     std::string emptied_pressure = "air";  // p^n of cells the VoF emptied: keep, reset, air, scale or blend (docs/stepper.md)
     // The solvers' own defaults (test_scene_solver_keys checks they agree

@@ -67,7 +67,7 @@ void visit_scene_keys(S& s, F&& f) {
   f("solver", "viscous_tol", s.solver.viscous_tol, opt, "relative residual of the viscous solve");
   f("solver", "picard", s.solver.picard, opt, "extra Picard passes per step");
   f("solver", "vof_open_polygon", s.solver.vof_open_polygon, opt,
-    "drum: the PLIC plane of a cut cell in its open polygon (false: the whole cell)");
+    "drum: the PLIC plane of a cut cell in its open polygon (default; false: the whole cell)");
   f("solver", "emptied_pressure", s.solver.emptied_pressure, opt,
     "p^n of cells the VoF step emptied: keep, reset (0), air (air at rest), scale or blend");
   f("solver", "poisson_max_iterations", s.solver.poisson_max_iterations, opt,

@@ -73,9 +73,9 @@ Stepper::Stepper(DrumSetup& s, const Scene& scene)
 
 namespace {
 
-// Drum: the rectangle PLIC. The open-polygon path (VofAdvector(dec, geom))
-// gives better default-scene results but 1 and 2 ranks differ by 1e-6 in
-// alpha after 0.3 s (docs/vof.md "Small cut cells"), so it stays opt-in.
+// Drum: the PLIC plane of a cut cell in its open polygon (VofAdvector(dec,
+// geom), the default: no wall film, less air in the bed, docs/vof.md), or
+// in the whole rectangular cell (solver.vof_open_polygon = false).
 vof::VofAdvector make_vof(const DrumSetup& s, bool open_polygon) {
   if (s.box) return vof::VofAdvector(*s.dec);
   if (open_polygon) return vof::VofAdvector(*s.dec, s.geom);

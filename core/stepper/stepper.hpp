@@ -66,8 +66,8 @@ struct StepperOptions {
   // p^n of the cells the VoF step emptied (solver.emptied_pressure, docs/stepper.md).
   momentum::EmptiedMode emptied_pressure = momentum::EmptiedMode::air;
   // Drum: the PLIC plane of a cut cell in its open polygon (solver.vof_open_polygon,
-  // docs/vof.md "Cut cells"); false: in the whole rectangular cell.
-  bool vof_open_polygon = false;
+  // docs/vof.md "Cut cells"; the default); false: in the whole rectangular cell.
+  bool vof_open_polygon = true;
   viscous::ViscousOptions viscous;  // multigrid/FGMRES settings of the predictor solve (docs/viscous.md)
 };
 StepperOptions stepper_options(const Scene& scene);

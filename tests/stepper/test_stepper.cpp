@@ -196,7 +196,7 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
                             {"solver.viscous_odd_coarsening", "false"},
                             {"solver.viscous_side_transfer", "false"},
                             {"solver.viscous_plane_shear", "false"},
-                            {"solver.vof_open_polygon", "true"}};
+                            {"solver.vof_open_polygon", "false"}};
   const StepperOptions s = stepper_options(load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR)));
   CHECK(s.poisson_max_iterations == 77);
   CHECK(s.viscous_max_cycles == 9);
@@ -208,5 +208,5 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(s.viscous.odd_coarsening == 0);
   CHECK(s.viscous.side_transfer == 0);
   CHECK(s.viscous.plane_shear == 0);
-  CHECK(s.vof_open_polygon);
+  CHECK(!s.vof_open_polygon);
 }
