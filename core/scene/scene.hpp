@@ -90,6 +90,11 @@ struct Scene {
     bool viscous_odd_coarsening = true;  // odd counts at a no-slip box end coarsen to ceil(n/2)
     bool viscous_side_transfer = true;   // transfers extrapolate across box sides
     bool viscous_plane_shear = true;     // zero cross term of the shear on a box side's plane
+    // Session 9 (docs/viscous.md): the least-squares multiple of the caller's
+    // deviation as the guess, and the band of local relaxation at the walls.
+    bool viscous_scaled_guess = true;  // start from c (u - Omega x r), c of the smallest residual
+    Real viscous_wall_layers = 5;      // band width [h] at the walls of viscous_wall_band, 0 = off
+    int viscous_wall_band = 2;         // walls of the band: 0 none, 1 drum disc, 2 box sides, 3 both
   } solver;
 
   struct Output {

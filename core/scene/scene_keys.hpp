@@ -84,6 +84,12 @@ void visit_scene_keys(S& s, F&& f) {
     "viscous multigrid: transfers extrapolate across the box sides");
   f("solver", "viscous_plane_shear", s.solver.viscous_plane_shear, opt,
     "viscous stress: zero cross term of the shear on a box side's plane");
+  f("solver", "viscous_scaled_guess", s.solver.viscous_scaled_guess, opt,
+    "viscous solve: start from the multiple of the caller's deviation with the smallest residual");
+  f("solver", "viscous_wall_layers", s.solver.viscous_wall_layers, opt,
+    "viscous multigrid: width [cells] of the local-relaxation band at the walls, 0 = off");
+  f("solver", "viscous_wall_band", s.solver.viscous_wall_band, opt,
+    "viscous multigrid: walls of that band: 0 none, 1 drum disc, 2 box sides, 3 both");
   f("output", "snapshot_interval", s.output.snapshot_interval, opt, "simulated seconds between snapshots");
   f("output", "checkpoint_interval", s.output.checkpoint_interval, opt,
     "simulated seconds between checkpoints");

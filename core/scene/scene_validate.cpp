@@ -142,6 +142,9 @@ void check_numerics(const Scene& s) {
   require_range("solver.viscous_block_sweeps", s.solver.viscous_block_sweeps, 0, 100);
   require_range("solver.viscous_stiff_sweeps", s.solver.viscous_stiff_sweeps, 0, 1000);
   require_range("solver.viscous_restart", s.solver.viscous_restart, 1, 1000);
+  if (!(s.solver.viscous_wall_layers >= 0 && s.solver.viscous_wall_layers <= 100))
+    fail("solver.viscous_wall_layers", s.solver.viscous_wall_layers, "must be in [0, 100]");
+  require_range("solver.viscous_wall_band", s.solver.viscous_wall_band, 0, 3);
   require_positive("output.snapshot_interval", s.output.snapshot_interval);
   require_positive("output.checkpoint_interval", s.output.checkpoint_interval);
   require_positive("output.picture_interval", s.output.picture_interval);

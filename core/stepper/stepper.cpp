@@ -47,6 +47,9 @@ StepperOptions stepper_options(const Scene& scene) {
   o.viscous.odd_coarsening = scene.solver.viscous_odd_coarsening;
   o.viscous.side_transfer = scene.solver.viscous_side_transfer;
   o.viscous.plane_shear = scene.solver.viscous_plane_shear;
+  o.viscous.scaled_guess = scene.solver.viscous_scaled_guess;
+  o.viscous.wall_layers = scene.solver.viscous_wall_layers;
+  o.viscous.wall_band = scene.solver.viscous_wall_band;
   return o;
 }
 

@@ -236,6 +236,9 @@ bad "time.revs" --omega 0 --out @OUT@
 bad "solver.poisson_tol" --set solver.poisson_tol=-1e-8 --out @OUT@
 bad "solver.viscous_tol" --set solver.viscous_tol=-1 --out @OUT@
 bad "solver.picard" --set solver.picard=-3 --out @OUT@
+bad "solver.viscous_wall_band" --set solver.viscous_wall_band=4 --out @OUT@
+bad "solver.viscous_wall_layers" --set solver.viscous_wall_layers=-1 --out @OUT@
+bad "solver.viscous_scaled_guess" --set solver.viscous_scaled_guess=2 --out @OUT@
 bad "output.snapshot_interval" --set output.snapshot_interval=0 --out @OUT@
 bad "drum.fill" --fill 1.2
 bad "drum.fill" --scene @FX@/full_drum.toml --out @OUT@

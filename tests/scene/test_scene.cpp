@@ -164,6 +164,8 @@ TEST_CASE("every bad value is an InputError naming its key", "[scene][unit]") {
       {"solver.viscous_block_sweeps", "-1", "[0, 100]"}, {"solver.viscous_restart", "0", "[1, 1000]"},
       {"solver.viscous_max_cycles", "0", "[1, 100000]"}, {"solver.poisson_max_iterations", "-5", "[1, 100000]"},
       {"solver.viscous_stiff_sweeps", "-1", "[0, 1000]"},
+      {"solver.viscous_wall_layers", "-0.5", "[0, 100]"}, {"solver.viscous_wall_layers", "101", "[0, 100]"},
+      {"solver.viscous_wall_band", "-1", "[0, 3]"}, {"solver.viscous_wall_band", "4", "[0, 3]"},
       {"output.snapshot_interval", "0", "> 0"}, {"name", "a b", "letters"},
       {"description", "two\nlines", "one line"},
   };

@@ -185,6 +185,9 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(d.viscous.odd_coarsening == vo.odd_coarsening);
   CHECK(d.viscous.side_transfer == vo.side_transfer);
   CHECK(d.viscous.plane_shear == vo.plane_shear);
+  CHECK(d.viscous.scaled_guess == vo.scaled_guess);
+  CHECK(d.viscous.wall_layers == vo.wall_layers);
+  CHECK(d.viscous.wall_band == vo.wall_band);
 
   const std::vector<SceneOverride> o = {{"grid.cells", "32"},
                             {"solver.poisson_max_iterations", "77"},
@@ -196,6 +199,9 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
                             {"solver.viscous_odd_coarsening", "false"},
                             {"solver.viscous_side_transfer", "false"},
                             {"solver.viscous_plane_shear", "false"},
+                            {"solver.viscous_scaled_guess", "false"},
+                            {"solver.viscous_wall_layers", "2.5"},
+                            {"solver.viscous_wall_band", "3"},
                             {"solver.vof_open_polygon", "false"}};
   const StepperOptions s = stepper_options(load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR)));
   CHECK(s.poisson_max_iterations == 77);
@@ -208,5 +214,8 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(s.viscous.odd_coarsening == 0);
   CHECK(s.viscous.side_transfer == 0);
   CHECK(s.viscous.plane_shear == 0);
+  CHECK(s.viscous.scaled_guess == 0);
+  CHECK(s.viscous.wall_layers == 2.5);
+  CHECK(s.viscous.wall_band == 3);
   CHECK(!s.vof_open_polygon);
 }
