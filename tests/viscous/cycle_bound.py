@@ -14,7 +14,9 @@ a validation entry, not in CI.
 
 Cases (name: scene, dim, cells, end time): santos2d128 / santos2d256 (0.6 s,
 the bed's yield under its plug at 0.2 .. 0.6 s), ding2d64 / ding2d128 / ding2d256 (2.6 s,
-its start-up), santos3d16 / santos3d24 / santos3d32 (0.7 s). --check DIR re-reads the
+its start-up), santos3d16 / santos3d24 / santos3d32 (0.7 s), santos3d48 / santos3d64
+(0.1 s: the peak of steps 2-3 and the steps after it; a 64 run is ~40 min on one
+loaded core), ding3d48 (0.2 s) / ding3d64 (0.1 s). --check DIR re-reads the
 steps.csv of finished runs instead of running (any folder of drum_kokkos).
 """
 import argparse
@@ -32,6 +34,13 @@ CASES = {
     "santos3d16": ("santos", 3, 16, 0.7),
     "santos3d24": ("santos", 3, 24, 0.7),
     "santos3d32": ("santos", 3, 32, 0.7),
+    # The 3D start-up peaks (docs/viscous.md "Session 10"): santos at steps 2-3
+    # (the first dt = 0.01 s steps from rest) and on single steps after them,
+    # ding at step 2; the windows are the ones measured there.
+    "santos3d48": ("santos", 3, 48, 0.1),
+    "santos3d64": ("santos", 3, 64, 0.1),
+    "ding3d48": ("ding", 3, 48, 0.2),
+    "ding3d64": ("ding", 3, 64, 0.1),
 }
 
 
