@@ -69,14 +69,22 @@ struct Words {
     for (int a = 0; a < N; ++a)
       for (int b = 0; b < kWords; ++b) w[a][b] = 0;
   }
-  // y = t * s0 * s1 with |y| < 2^30: every operation below is exact.
+  // y = t * s0 * s1 with |y| < 2^30: every operation below is exact. The
+  // words are w0 = trunc(y), w1 = trunc((y - w0) 2^30), w2 = the next 30
+  // bits (truncation towards zero). Two conversions instead of three: since
+  // w0 and (y - w0) have the same sign, trunc(y 2^30) = w0 2^30 + w1 (< 2^60,
+  // an int64), split by an integer division that truncates the same way;
+  // the remainder y 2^30 - h is exact (a double's fractional part; h is
+  // exact as a double, y 2^30 being an integer when |y 2^30| >= 2^52).
   KOKKOS_INLINE_FUNCTION void add(int a, Real t, Real s0, Real s1) {
-    Real y = t * s0 * s1;
-    for (int b = 0; b < kWords; ++b) {
-      const std::int64_t q = std::int64_t(y);  // truncation towards zero
-      w[a][b] += q;
-      y = (y - Real(q)) * Real(std::int64_t(1) << kWordBits);
-    }
+    constexpr std::int64_t unit = std::int64_t(1) << kWordBits;
+    static_assert(kWords == 3, "the split below makes three words");
+    const Real y1 = t * s0 * s1 * Real(unit);
+    const std::int64_t h = std::int64_t(y1);  // truncation towards zero
+    const std::int64_t w0 = h / unit;         // truncates towards zero: trunc(y)
+    w[a][0] += w0;
+    w[a][1] += h - w0 * unit;
+    w[a][2] += std::int64_t((y1 - Real(h)) * Real(unit));
   }
   KOKKOS_INLINE_FUNCTION void join(const Words& o) {
     for (int a = 0; a < N; ++a)
@@ -140,20 +148,13 @@ inline Real to_real(const std::int64_t* w, const Scale& s) {
   return neg ? -v : v;
 }
 
-// out[a] = sum over r (all ranks of comm) of t[a], where terms(i, j, k, t)
-// writes the N terms of cell (i, j, k) into Real t[N]. terms must be a pure
-// function of the cell (it runs twice).
+// The second pass of sums() alone, for a caller whose own kernel already
+// reduced the local MaxAbs of the same terms over r (e.g. a matrix-vector
+// product that also yields max |p q|): a max does not depend on the order,
+// so the result is the same bits as sums() and one pass over memory less.
 template <int N, class Comm, class F>
-void sums(const Comm& comm, const std::string& label, const Range3& r, const F& terms, Real out[N]) {
-  MaxAbs<N> mx;
-  par_reduce(
-      label + "/scale", r,
-      KOKKOS_LAMBDA(int i, int j, int k, MaxAbs<N>& acc) {
-        Real t[N];
-        terms(i, j, k, t);
-        for (int a = 0; a < N; ++a) acc.add(a, t[a]);
-      },
-      Join<MaxAbs<N>>(mx));
+void sums_scaled(const Comm& comm, const std::string& label, const Range3& r, const F& terms, MaxAbs<N> mx,
+                 Real out[N]) {
   comm.max(mx.v, N);
   Scale sc[N];
   bool finite = true;
@@ -187,6 +188,23 @@ void sums(const Comm& comm, const std::string& label, const Range3& r, const F& 
     throw std::length_error("repro::sums (" + label + "): " + std::to_string(w[N * kWords]) +
                             " terms, more than the 2^33 the 30-bit words hold");
   for (int a = 0; a < N; ++a) out[a] = to_real(w + a * kWords, sc[a]);
+}
+
+// out[a] = sum over r (all ranks of comm) of t[a], where terms(i, j, k, t)
+// writes the N terms of cell (i, j, k) into Real t[N]. terms must be a pure
+// function of the cell (it runs twice).
+template <int N, class Comm, class F>
+void sums(const Comm& comm, const std::string& label, const Range3& r, const F& terms, Real out[N]) {
+  MaxAbs<N> mx;
+  par_reduce(
+      label + "/scale", r,
+      KOKKOS_LAMBDA(int i, int j, int k, MaxAbs<N>& acc) {
+        Real t[N];
+        terms(i, j, k, t);
+        for (int a = 0; a < N; ++a) acc.add(a, t[a]);
+      },
+      Join<MaxAbs<N>>(mx));
+  sums_scaled<N>(comm, label, r, terms, mx, out);
 }
 
 // The sum of term(i, j, k) (a pure function of the cell) over r on all ranks.

@@ -46,6 +46,12 @@ std::vector<perf::KernelResult> bench_poisson(const perf::BenchContext& ctx) {
     out.push_back({"poisson::residual" + sfx, cells, s_res, w * cells * (dim + 3)});
     const double s_apply = perf::time_median([&] { mg::apply_dot(g, A, x, r); });
     out.push_back({"mg::apply_dot" + sfx, cells, s_apply, w * cells * (dim + 2)});
+    // The fused residual + restriction of the cycle (mean restriction: the
+    // fine residual is not stored; operator-dependent: r / den in one pass).
+    const double s_rr = perf::time_median([&] { mg::restrict_residual(t, A, x, b, xc); });
+    out.push_back({"mg::restrict_residual" + sfx, cells, s_rr, w * (cells * (dim + 2) + coarse)});
+    const double s_rd = perf::time_median([&] { mg::residual_over_den(g, A, x, b, mask, r); });
+    out.push_back({"mg::residual_over_den" + sfx, cells, s_rd, w * cells * (dim + 4)});
     const double s_restrict = perf::time_median([&] { mg::restrict_cells(t, r, xc); });
     out.push_back({"mg::restrict_cells" + sfx, cells, s_restrict, w * (cells + coarse)});
     const double s_prolong = perf::time_median([&] { mg::prolong_add(t, xc, mc, x, mask); });

@@ -90,6 +90,8 @@ int main(int argc, char** argv) {
     pois->add_option("--post", po.post, "post-smoothing sweeps (default: --nu)")->check(CLI::Range(0, 8));
     pois->add_option("--od", po.od, "transfers: 1 operator-dependent (R = P^T), 2 same with mean R, 0 linear")
         ->check(CLI::IsMember({0, 1, 2}));
+    pois->add_option("--huge", po.huge, "1: hierarchy on transparent huge pages (the solver's default), 0: not")
+        ->check(CLI::IsMember({0, 1}));
     pois->add_flag("--json", json, "one JSON object per line");
     try {
       app.parse(argc, argv);

@@ -64,6 +64,7 @@ int run_poisson_benchmark(const PoissonBenchOptions& o, bool json, MPI_Comm comm
   opt.transpose_restriction = o.od == 1;
   opt.krylov = o.krylov;
   opt.harmonic_faces = spec.harmonic;
+  opt.huge_pages = o.huge != 0;
   MPI_Barrier(comm);
   Kokkos::Timer t_setup;
   pressure::PoissonSolver solver(dec, metric, bc, opt);
@@ -95,9 +96,9 @@ int run_poisson_benchmark(const PoissonBenchOptions& o, bool json, MPI_Comm comm
       "{{\"n\": {}, \"dim\": {}, \"cut\": {}, \"tilt\": {}, \"ratio\": {}, \"iterations\": {}, \"setup_s\": {:.6f}, "
       "\"solve_s\": {:.6f}, \"residual\": {:.6e}, \"p_l2\": {:.10e}, \"hierarchy_s\": {:.6f}, \"coefficients_s\": {:.6f}, "
       "\"cold_first_solve_s\": {:.6f}, \"solver_residual\": {:.6e}, \"levels\": {}, \"open_cells\": {}, \"b_norm\": {:.15e}, "
-      "\"cycle\": \"{}\", \"nu\": {}, \"post\": {}, \"od\": {}, \"ranks\": {}, \"backend\": \"{}\", \"kokkos\": \"{}\", \"build\": \"{}\"}}",
+      "\"cycle\": \"{}\", \"nu\": {}, \"post\": {}, \"od\": {}, \"huge\": {}, \"ranks\": {}, \"backend\": \"{}\", \"kokkos\": \"{}\", \"build\": \"{}\"}}",
       spec.n, spec.dim, spec.cut ? 1 : 0, spec.tilt_deg, o.ratio, st.iterations, setup_s, best, chk.relres, chk.p_l2,
-      hierarchy_s, coef_s, cold, st.final_residual, solver.levels(), chk.open_cells, chk.b_norm, o.cycle, o.nu, opt.post_smooth, o.od, size,
+      hierarchy_s, coef_s, cold, st.final_residual, solver.levels(), chk.open_cells, chk.b_norm, o.cycle, o.nu, opt.post_smooth, o.od, o.huge, size,
       backend_name(), kokkos_version(), build_type());
   if (json) {
     std::printf("%s\n", line.c_str());

@@ -22,6 +22,7 @@ struct PoissonBenchOptions {
   int post = -1;        // post-smoothing sweeps if >= 0 (V(nu, post))
   int od = 1;           // transfers: 1 operator-dependent with R = P^T, 2 the same with mean R, 0 linear
   bool krylov = true;
+  int huge = 1;         // MgOptions::huge_pages
 };
 
 // Prints one result line (JSON or text) on rank 0; returns 0.

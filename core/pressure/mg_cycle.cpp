@@ -15,10 +15,21 @@ namespace drum::pressure {
 
 // Every global sum of the solver is a repro::sum: the same bits on any rank
 // count, so no iteration count or stopping test differs between 1 and N
-// ranks. The fused kernels (apply_dot, cg_update, compute_residual) still
-// write their vectors; their local float sums are not used.
+// ranks. The fused kernels apply_dot and cg_update return the local max of
+// the terms of the dot that follows, its scale pass (repro::sums_scaled).
 Real global_dot(const LevelComm& c, const Grid& g, const ScalarField& a, const ScalarField& b) {
   return repro::sum(c, "pressure::dot", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { return a(i, j, k) * b(i, j, k); });
+}
+
+// The same sum when the kernel that wrote a or b already reduced max |a b|
+// (apply_dot, cg_update): the same bits, one pass less.
+Real global_dot(const LevelComm& c, const Grid& g, const ScalarField& a, const ScalarField& b,
+                const repro::MaxAbs<1>& local_max) {
+  Real out[1];
+  repro::sums_scaled<1>(
+      c, "pressure::dot", g.cells(), KOKKOS_LAMBDA(int i, int j, int k, Real* t) { t[0] = a(i, j, k) * b(i, j, k); },
+      local_max, out);
+  return out[0];
 }
 
 void PoissonSolver::smooth(int l, int sweeps, bool forward) {
@@ -61,12 +72,10 @@ void PoissonSolver::coarse_solve(int l) {
   const long max_it = 4 * g.global_cells() + 50;
   for (long it = 0; it < max_it && rz > 0; ++it) {
     L.comm.exchange(g, cp_);
-    mg::apply_dot(g, L.A, cp_, cq_);
-    const Real pq = global_dot(L.comm, g, cp_, cq_);
+    const Real pq = global_dot(L.comm, g, cp_, cq_, mg::apply_dot(g, L.A, cp_, cq_));
     if (!(pq > 0)) break;
     const Real alpha = rz / pq;
-    mg::cg_update(g, alpha, cp_, cq_, L.x, L.r);
-    const Real rr = global_dot(L.comm, g, L.r, L.r);
+    const Real rr = global_dot(L.comm, g, L.r, L.r, mg::cg_update(g, alpha, cp_, cq_, L.x, L.r));
     if (rr <= 1e-20 * bb) break;
     mg::diag_scale(g, L.A, L.r, cz_);
     const Real rz_new = global_dot(L.comm, g, L.r, cz_);
@@ -99,13 +108,12 @@ void PoissonSolver::cycle(int l, CycleType type) {
   const mg::Transfer t = transfer(l);
   smooth(l, opt_.pre_smooth, true);
   L.comm.exchange(L.g, L.x);
-  poisson::compute_residual(L.g, L.A, L.x, L.b, L.r);
   if (opt_.operator_dependent && opt_.transpose_restriction) {
-    mg::restrict_od_divide(t, C.mask, L.wfar, L.r);
+    mg::residual_over_den(L.g, L.A, L.x, L.b, L.den, L.r);
     L.comm.exchange(L.g, L.r);
     mg::restrict_od_gather(t, L.r, C.mask, L.wfar, C.b);
   } else {
-    mg::restrict_cells(t, L.r, C.b);
+    mg::restrict_residual(t, L.A, L.x, L.b, C.b);
   }
   mg::set_zero(C.g, C.x);
   if (type == CycleType::V) {
@@ -162,12 +170,10 @@ int PoissonSolver::solve_cg(const ScalarField& x, const ScalarField& r, Real bno
   int it = 0;
   while (it < opt_.max_iterations && std::sqrt(rr) > opt_.tol * bnorm) {
     L.comm.exchange(g, p_);
-    mg::apply_dot(g, L.A, p_, q_);
-    const Real pq = global_dot(L.comm, g, p_, q_);
+    const Real pq = global_dot(L.comm, g, p_, q_, mg::apply_dot(g, L.A, p_, q_));
     if (!(pq > 0) || !(rz > 0)) break;
     const Real alpha = rz / pq;
-    mg::cg_update(g, alpha, p_, q_, x, r);
-    rr = global_dot(L.comm, g, r, r);
+    rr = global_dot(L.comm, g, r, r, mg::cg_update(g, alpha, p_, q_, x, r));
     ++it;
     if (std::sqrt(rr) <= opt_.tol * bnorm) break;
     precondition(r, z_);
@@ -184,11 +190,17 @@ SolveStats PoissonSolver::solve(const ScalarField& rhs, const ScalarField& p) {
   SolveStats st;
   MgLevel& L = levels_[0];
   const Grid& g = L.g;
-  const ScalarField b = b0_, m = L.mask, w = kappa_w_;
+  const ScalarField b = b0_, m = L.mask;
   par_for("pressure::negate_rhs", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) = -rhs(i, j, k) * m(i, j, k); });
-  if (singular_ && weight_sum_ > 0) {  // compatible right-hand side
+  if (singular_ && weight_sum_ > 0) {  // compatible right-hand side, weights kappa on active cells
     const Real mean = global_dot(L.comm, g, b, m) / weight_sum_;
-    par_for("pressure::compatible_rhs", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) -= mean * w(i, j, k); });
+    if (metric_.has_cut_cells()) {
+      const ScalarField kap = metric_.kappa;
+      par_for("pressure::compatible_rhs", g.cells(),
+              KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) -= mean * (m(i, j, k) * kap(i, j, k)); });
+    } else {
+      par_for("pressure::compatible_rhs", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { b(i, j, k) -= mean * m(i, j, k); });
+    }
     st.compatibility = -mean;
   }
   const Real bnorm = std::sqrt(global_dot(L.comm, g, b, b));

@@ -5,8 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/fields.hpp"
 #include "core/par_for.hpp"
+#include "core/pressure/level_fields.hpp"
+#include "core/repro_sum.hpp"
 
 namespace drum::pressure {
 
@@ -14,16 +15,16 @@ namespace {
 
 // The finest level's x and b are the preconditioner's z and r (set per
 // call), so it allocates neither: every fine field costs first-touch page
-// faults, which dominate the setup.
-void alloc_level(MgLevel& L, bool own_xb = true) {
-  for (int f = 0; f < L.g.dim; ++f) L.A.c[f] = make_face_field(L.g, f, "mg::c");
+// faults, which dominate the setup (level_fields.hpp).
+void alloc_level(LevelFields& store, MgLevel& L, bool own_xb = true) {
+  for (int f = 0; f < L.g.dim; ++f) L.A.c[f] = store.face(L.g, f, "mg::c");
   L.A.dim = L.g.dim;
-  L.mask = make_cell_field(L.g, "mg::mask");
+  L.mask = store.cell(L.g, "mg::mask");
   if (own_xb) {
-    L.x = make_cell_field(L.g, "mg::x");
-    L.b = make_cell_field(L.g, "mg::b");
+    L.x = store.cell(L.g, "mg::x");
+    L.b = store.cell(L.g, "mg::b");
   }
-  L.r = make_cell_field(L.g, "mg::r");
+  L.r = store.cell(L.g, "mg::r");
 }
 
 Grid coarse_grid(const Grid& f, Int3 r) {
@@ -50,7 +51,7 @@ Grid root_grid(const Grid& f) {
 
 PoissonSolver::PoissonSolver(MPI_Comm comm, const Grid& local, const int nb[3][2], const PoissonMetric& metric,
                              const BoxBoundary& bc, const MgOptions& opt)
-    : metric_(metric), bc_(bc), opt_(opt) {
+    : metric_(metric), bc_(bc), opt_(opt), store_(opt.huge_pages) {
   MPI_Comm_dup(comm, &comm_);
   for (int a = 0; a < 3; ++a)
     for (int s = 0; s < 2; ++s) nb_[a][s] = nb[a][s];
@@ -59,7 +60,7 @@ PoissonSolver::PoissonSolver(MPI_Comm comm, const Grid& local, const int nb[3][2
 
 PoissonSolver::PoissonSolver(const Decomposition& d, const PoissonMetric& metric, const BoxBoundary& bc,
                              const MgOptions& opt)
-    : metric_(metric), bc_(bc), opt_(opt) {
+    : metric_(metric), bc_(bc), opt_(opt), store_(opt.huge_pages) {
   for (int a = 0; a < 3; ++a) {
     const bool periodic = bc.side[a][0] == BoundaryType::periodic || bc.side[a][1] == BoundaryType::periodic;
     if (periodic != (d.periodic()[a] != 0))
@@ -77,16 +78,16 @@ void PoissonSolver::init(const Grid& local, const LevelComm& fine) {
   MgLevel L0;
   L0.g = local;
   L0.comm = fine;
-  alloc_level(L0, false);
+  alloc_level(store_, L0, false);
   levels_.push_back(L0);
-  rho0_ = make_cell_field(local, "mg::rho");
-  // Without cut cells the weights are the mask itself (kappa = 1): shared, not stored.
-  if (metric_.has_cut_cells()) kappa_w_ = make_cell_field(local, "mg::kappa_w");
-  b0_ = make_cell_field(local, "mg::b0");
-  r0_ = make_cell_field(local, "mg::r0");
-  p_ = make_cell_field(local, "mg::p");
-  q_ = make_cell_field(local, "mg::q");
-  z_ = make_cell_field(local, "mg::z");
+  // No copy of rho (set_density uses the fine r as scratch) and no stored
+  // compatibility weights (kappa * mask, recomputed where used): two fine
+  // fields fewer to fault in.
+  b0_ = store_.cell(local, "mg::b0");
+  r0_ = store_.cell(local, "mg::r0");
+  p_ = store_.cell(local, "mg::p");
+  q_ = store_.cell(local, "mg::q");
+  z_ = store_.cell(local, "mg::z");
   // A valid kappa ghost layer across block and periodic sides, in place: a
   // consistent metric (CutCellGeometry) already holds these values there.
   if (metric_.has_cut_cells()) levels_[0].comm.exchange(local, metric_.kappa);
@@ -125,34 +126,36 @@ void PoissonSolver::build_hierarchy() {
                                   bc_.side[2][1] == BoundaryType::periodic ? 0 : MPI_PROC_NULL}};
       L.gather_next = true;
       L.agg = Agglomeration(L.comm, g, root);
-      L.scatter_tmp = make_cell_field(g, "mg::scatter_tmp");
       C.g = root;
       const bool root_rank = L.comm.rank() == 0;
       C.comm = root_rank ? LevelComm(MPI_COMM_SELF, self_nb) : LevelComm(MPI_COMM_NULL, none);
-      if (root_rank) alloc_level(C);
+      if (root_rank) alloc_level(store_, C);
     } else {
       L.ratio = r;
-      if (opt_.operator_dependent)
-        for (int f = 0; f < g.dim; ++f) L.wfar[f] = make_cell_field(g, "mg::wfar");
+      if (opt_.operator_dependent) {
+        for (int f = 0; f < g.dim; ++f) L.wfar[f] = store_.cell(g, "mg::wfar");
+        if (opt_.transpose_restriction) L.den = store_.cell(g, "mg::den");
+      }
       C.g = coarse_grid(g, r);
       C.comm = L.comm;
-      alloc_level(C);
+      alloc_level(store_, C);
     }
     levels_.push_back(C);
   }
   const MgLevel& last = levels_.back();
   if (last.comm.member()) {
-    cp_ = make_cell_field(last.g, "mg::coarse_p");
-    cq_ = make_cell_field(last.g, "mg::coarse_q");
-    cz_ = make_cell_field(last.g, "mg::coarse_z");
+    cp_ = store_.cell(last.g, "mg::coarse_p");
+    cq_ = store_.cell(last.g, "mg::coarse_q");
+    cz_ = store_.cell(last.g, "mg::coarse_z");
   }
 }
 
 void PoissonSolver::set_density(const ScalarField& rho) {
   MgLevel& L = levels_[0];
-  Kokkos::deep_copy(rho0_, rho);
-  L.comm.exchange(L.g, rho0_);
-  poisson::face_coefficients(L.g, metric_, bc_, rho0_, opt_.harmonic_faces, L.A);
+  // L.r is free outside the cycle; restrict_to_coarse_levels overwrites it.
+  Kokkos::deep_copy(L.r, rho);
+  L.comm.exchange(L.g, L.r);
+  poisson::face_coefficients(L.g, metric_, bc_, L.r, opt_.harmonic_faces, L.A);
   restrict_to_coarse_levels();
 }
 
@@ -179,7 +182,7 @@ void PoissonSolver::restrict_level(int l) {
   mg::restrict_coefficients(t, F.A, C.A);
   if (!opt_.operator_dependent) return;
   for (int f = 0; f < F.g.dim; ++f) {
-    if (F.wfar[f].size() == 0) F.wfar[f] = make_cell_field(F.g, "mg::wfar");
+    if (F.wfar[f].size() == 0) F.wfar[f] = store_.cell(F.g, "mg::wfar");
     if (t.ratio[f] != 2) continue;
     mg::parent_inner_coupling(t, F.A, f, F.r);
     F.comm.exchange(F.g, F.r);
@@ -203,20 +206,27 @@ void PoissonSolver::restrict_to_coarse_levels() {
     }
     poisson::active_mask(L.g, L.A, L.mask);
     L.comm.exchange(L.g, L.mask);
+    if (l > 0 && opt_.operator_dependent && opt_.transpose_restriction && !levels_[l - 1].gather_next) {
+      // the restriction's den needs the weights of level l - 1 and this mask
+      MgLevel& F = levels_[l - 1];
+      if (F.den.size() == 0) F.den = store_.cell(F.g, "mg::den");
+      mg::restrict_od_den(transfer(int(l) - 1), L.mask, F.wfar, F.den);
+    }
     if (l + 1 < levels_.size() && L.gather_next && !levels_[l + 1].comm.member()) {
       for (int f = 0; f < L.g.dim; ++f) L.agg.gather(L.A.c[f], ScalarField(), f);
       break;
     }
   }
-  // Weights of the compatibility projection: kappa on active fine cells.
+  // Sum of the compatibility projection's weights, kappa on active fine cells.
   const MgLevel& L0 = levels_[0];
+  const ScalarField m = L0.mask;
   if (metric_.has_cut_cells()) {
-    const ScalarField w = kappa_w_, m = L0.mask, k = metric_.kappa;
-    par_for("pressure::weights", L0.g.cells(), KOKKOS_LAMBDA(int i, int j, int k3) { w(i, j, k3) = m(i, j, k3) * k(i, j, k3); });
+    const ScalarField k = metric_.kappa;
+    weight_sum_ = repro::sum(L0.comm, "pressure::dot", L0.g.cells(),
+                             KOKKOS_LAMBDA(int i, int j, int k3) { return (m(i, j, k3) * k(i, j, k3)) * m(i, j, k3); });
   } else {
-    kappa_w_ = L0.mask;
+    weight_sum_ = global_dot(L0.comm, L0.g, m, m);
   }
-  weight_sum_ = global_dot(L0.comm, L0.g, kappa_w_, L0.mask);
 }
 
 }  // namespace drum::pressure

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "core/pressure/level_comm.hpp"
+#include "core/pressure/level_fields.hpp"
 #include "kernels/multigrid/multigrid_ops.hpp"
 #include "kernels/poisson/poisson_ops.hpp"
 
@@ -61,6 +62,10 @@ struct MgOptions {
   // With operator_dependent: restriction = the prolongation's transpose
   // (symmetric preconditioner); false: mean of the children.
   bool transpose_restriction = true;
+  // Hierarchy fields on transparent huge pages (core/pressure/level_fields.hpp):
+  // the same numbers, fewer first-touch page faults in the setup (read at
+  // construction only).
+  bool huge_pages = true;
 };
 
 struct SolveStats {
@@ -80,13 +85,16 @@ struct MgLevel {
   Int3 ratio{{1, 1, 1}};     // coarsening ratio to the next level
   bool gather_next = false;  // the next level is this one agglomerated on rank 0
   Agglomeration agg;
-  ScalarField scatter_tmp;
   ScalarField wfar[3];       // operator-dependent prolongation weights from the next level
+  ScalarField den;           // their renormalisation over active parents (transpose restriction)
 };
 
 // sum a b over the interior cells of all ranks of c, the same bits on any
 // rank count (repro::sum; every global sum of this solver goes through it).
 Real global_dot(const LevelComm& c, const Grid& g, const ScalarField& a, const ScalarField& b);
+// The same bits, for a caller whose kernel already reduced max |a b| locally.
+Real global_dot(const LevelComm& c, const Grid& g, const ScalarField& a, const ScalarField& b,
+                const repro::MaxAbs<1>& local_max);
 
 class PoissonSolver {
  public:
@@ -142,11 +150,12 @@ class PoissonSolver {
   PoissonMetric metric_;
   BoxBoundary bc_;
   MgOptions opt_;
+  LevelFields store_;  // owns every field below and in levels_
   bool singular_ = true;
   std::vector<MgLevel> levels_;
-  ScalarField rho0_, kappa_w_, b0_, r0_, p_, q_, z_;
+  ScalarField b0_, r0_, p_, q_, z_;
   ScalarField cp_, cq_, cz_;  // coarsest-level CG vectors
-  Real weight_sum_ = 0;       // sum of kappa over active cells
+  Real weight_sum_ = 0;       // sum of kappa over active cells (the compatibility weights)
 };
 
 }  // namespace drum::pressure

@@ -20,6 +20,7 @@
 //                      (weight of the far parent per fine cell and axis).
 #pragma once
 
+#include "core/repro_sum.hpp"
 #include "kernels/poisson/poisson_point.hpp"
 
 namespace drum::mg {
@@ -36,6 +37,10 @@ struct Transfer {
 void smooth_red_black(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour);
 
 void restrict_cells(const Transfer& t, const ScalarField& fine, const ScalarField& coarse);
+// coarse = restrict_cells of b - A x, without storing the fine residual (the
+// same bits as compute_residual then restrict_cells).
+void restrict_residual(const Transfer& t, const PoissonCoef& A, const ScalarField& x, const ScalarField& b,
+                       const ScalarField& coarse);
 void restrict_coefficients(const Transfer& t, const PoissonCoef& fine, const PoissonCoef& coarse);
 // wfar[a]: weight of the far parent along refined axis a per fine cell
 // (operator-dependent); empty Views give the linear weights 1/4.
@@ -51,20 +56,26 @@ void restrict_coefficients_series(const Transfer& t, const PoissonCoef& fine, in
 void prolong_weights(const Transfer& t, const PoissonCoef& fine, int f, const ScalarField& T,
                      const ScalarField& wfar);
 // Restriction = P^T of the operator-dependent prolongation (/ prod r):
-// r /= den in place, then (after the caller exchanges r) the coarse sums.
-void restrict_od_divide(const Transfer& t, const ScalarField& mask_coarse, const ScalarField wfar[3],
-                        const ScalarField& r);
+// den = the prolongation's renormalisation per fine cell (once per
+// coefficient update), r = (b - A x) / den fused with the residual, then
+// (after the caller exchanges r) the coarse sums.
+void restrict_od_den(const Transfer& t, const ScalarField& mask_coarse, const ScalarField wfar[3],
+                     const ScalarField& den);
+void residual_over_den(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b,
+                       const ScalarField& den, const ScalarField& r);
 void restrict_od_gather(const Transfer& t, const ScalarField& r, const ScalarField& mask_coarse,
                         const ScalarField wfar[3], const ScalarField& coarse);
 
 // Vector kernels over interior cells (local partial sums; the caller reduces).
 void set_zero(const Grid& g, const ScalarField& x);
 Real dot(const Grid& g, const ScalarField& a, const ScalarField& b);
-// q = A p, returns sum p q.
-Real apply_dot(const Grid& g, const PoissonCoef& A, const ScalarField& p, const ScalarField& q);
-// x += alpha p, r -= alpha q, returns sum r^2.
-Real cg_update(const Grid& g, Real alpha, const ScalarField& p, const ScalarField& q, const ScalarField& x,
-               const ScalarField& r);
+// q = A p; returns max |p q| over the block, the scale pass of the
+// reproducible sum of p q (repro::sums_scaled), so that CG's dot reads p
+// and q once more instead of twice.
+repro::MaxAbs<1> apply_dot(const Grid& g, const PoissonCoef& A, const ScalarField& p, const ScalarField& q);
+// x += alpha p, r -= alpha q; returns max r^2 (the scale of sum r^2).
+repro::MaxAbs<1> cg_update(const Grid& g, Real alpha, const ScalarField& p, const ScalarField& q,
+                           const ScalarField& x, const ScalarField& r);
 // p = (z - shift mask) + beta p, and z -= shift mask.
 void cg_direction(const Grid& g, const ScalarField& z, Real shift, const ScalarField& mask, Real beta,
                   const ScalarField& p);

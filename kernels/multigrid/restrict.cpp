@@ -1,5 +1,7 @@
 // Restriction of cell values (residuals, volume fractions) and of the face
-// couplings (multigrid_ops.hpp).
+// couplings (multigrid_ops.hpp). restrict_residual fuses the residual into
+// the mean restriction: the fine residual is never stored (one write and one
+// read of a fine field less per level visit), the sums are the same.
 #include "core/par_for.hpp"
 #include "kernels/multigrid/multigrid_ops.hpp"
 
@@ -14,6 +16,21 @@ void restrict_cells(const Transfer& t, const ScalarField& fine, const ScalarFiel
     for (int c = 0; c < r[2]; ++c)
       for (int b = 0; b < r[1]; ++b)
         for (int a = 0; a < r[0]; ++a) s += fine(i + a, j + b, k + c);
+    coarse(I, J, K) = w * s;
+  });
+}
+
+void restrict_residual(const Transfer& t, const PoissonCoef& A, const ScalarField& x, const ScalarField& b,
+                       const ScalarField& coarse) {
+  const Int3 r = t.ratio, ngf = t.fine.ng, ngc = t.coarse.ng;
+  const Real w = Real(1) / (r[0] * r[1] * r[2]);
+  par_for("mg::restrict_residual", t.coarse.cells(), KOKKOS_LAMBDA(int I, int J, int K) {
+    const int i = ngf[0] + r[0] * (I - ngc[0]), j = ngf[1] + r[1] * (J - ngc[1]), k = ngf[2] + r[2] * (K - ngc[2]);
+    Real s = 0;
+    for (int c = 0; c < r[2]; ++c)
+      for (int bb = 0; bb < r[1]; ++bb)
+        for (int a = 0; a < r[0]; ++a)
+          s += b(i + a, j + bb, k + c) - poisson::apply_at(A, x, i + a, j + bb, k + c);
     coarse(I, J, K) = w * s;
   });
 }

@@ -6,10 +6,13 @@
 // with w_i(I) the tensor product of (1 - wfar) for the own parent and wfar
 // for the far one along every refined axis, and den_i the prolongation's
 // renormalisation over active parents. With R proportional to P^T the
-// cycle is a symmetric preconditioner whatever the weights are. Step 1
-// divides r by den in place; the caller exchanges r and wfar's ghost layer is
-// filled once per coefficient update, so that step 2 can read the children
-// of the neighbouring coarse cells across a block boundary.
+// cycle is a symmetric preconditioner whatever the weights are. den_i
+// depends on the couplings only, so it is stored once per coefficient update
+// (restrict_od_den) and step 1, r_i / den_i, is fused into the residual
+// (residual_over_den: one pass over the fine level less per visit); the caller
+// exchanges r, and wfar's ghost layer is filled once per coefficient update,
+// so that step 2 can read the children of the neighbouring coarse cells
+// across a block boundary.
 #include "core/par_for.hpp"
 #include "kernels/multigrid/multigrid_ops.hpp"
 
@@ -18,7 +21,7 @@ namespace drum::mg {
 namespace {
 
 template <int NX, int NY, int NZ>
-void divide_by_den(const Transfer& t, const ScalarField& mask_coarse, const ScalarField* wf, const ScalarField& r) {
+void store_den(const Transfer& t, const ScalarField& mask_coarse, const ScalarField* wf, const ScalarField& den_f) {
   const Int3 ngf = t.fine.ng, ngc = t.coarse.ng;
   const ScalarField wx = wf[0], wy = wf[1], wz = NZ == 2 ? wf[2] : ScalarField();
   par_for("mg::restrict_od_den", t.fine.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
@@ -35,7 +38,7 @@ void divide_by_den(const Transfer& t, const ScalarField& mask_coarse, const Scal
       for (int b = 0; b < NY; ++b)
         for (int a = 0; a < NX; ++a)
           den += w[0][a] * w[1][b] * w[2][c] * mask_coarse(I + a * DI, J + b * DJ, K + c * DK);
-    r(i, j, k) = den > 0 ? r(i, j, k) / den : Real(0);
+    den_f(i, j, k) = den;  // the same products in the same order as prolong_add's den
   });
 }
 
@@ -69,7 +72,7 @@ template <int NX, int NY, int NZ>
 void run(int step, const Transfer& t, const ScalarField& r, const ScalarField& mask_coarse, const ScalarField* wf,
          const ScalarField& coarse) {
   if (step == 1)
-    divide_by_den<NX, NY, NZ>(t, mask_coarse, wf, r);
+    store_den<NX, NY, NZ>(t, mask_coarse, wf, r);
   else
     gather_transpose<NX, NY, NZ>(t, r, mask_coarse, wf, coarse);
 }
@@ -92,9 +95,19 @@ void dispatch(int step, const Transfer& t, const ScalarField& r, const ScalarFie
 
 }  // namespace
 
-void restrict_od_divide(const Transfer& t, const ScalarField& mask_coarse, const ScalarField wfar[3],
-                        const ScalarField& r) {
-  dispatch(1, t, r, mask_coarse, wfar, ScalarField());
+void restrict_od_den(const Transfer& t, const ScalarField& mask_coarse, const ScalarField wfar[3],
+                     const ScalarField& den) {
+  dispatch(1, t, den, mask_coarse, wfar, ScalarField());
+}
+
+void residual_over_den(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b,
+                       const ScalarField& den, const ScalarField& r) {
+  // v / den, not v * (1 / den): the bits of the residual followed by the division.
+  par_for("mg::residual_over_den", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    const Real v = b(i, j, k) - poisson::apply_at(A, x, i, j, k);
+    const Real d = den(i, j, k);
+    r(i, j, k) = d > 0 ? v / d : Real(0);
+  });
 }
 
 void restrict_od_gather(const Transfer& t, const ScalarField& r, const ScalarField& mask_coarse,

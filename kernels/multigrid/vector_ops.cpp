@@ -13,22 +13,34 @@ Real dot(const Grid& g, const ScalarField& a, const ScalarField& b) {
   return par_sum("mg::dot", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { return a(i, j, k) * b(i, j, k); });
 }
 
-Real apply_dot(const Grid& g, const PoissonCoef& A, const ScalarField& p, const ScalarField& q) {
-  return par_sum("mg::apply_dot", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
-    const Real v = poisson::apply_at(A, p, i, j, k);
-    q(i, j, k) = v;
-    return v * p(i, j, k);
-  });
+// The maxima are of exactly the terms the solver's dots sum (p q, r r), so
+// repro::sums_scaled gives the bits of a two-pass repro::sum.
+repro::MaxAbs<1> apply_dot(const Grid& g, const PoissonCoef& A, const ScalarField& p, const ScalarField& q) {
+  repro::MaxAbs<1> mx;
+  par_reduce(
+      "mg::apply_dot", g.cells(),
+      KOKKOS_LAMBDA(int i, int j, int k, repro::MaxAbs<1>& acc) {
+        const Real v = poisson::apply_at(A, p, i, j, k);
+        q(i, j, k) = v;
+        acc.add(0, p(i, j, k) * v);
+      },
+      repro::Join<repro::MaxAbs<1>>(mx));
+  return mx;
 }
 
-Real cg_update(const Grid& g, Real alpha, const ScalarField& p, const ScalarField& q, const ScalarField& x,
-               const ScalarField& r) {
-  return par_sum("mg::cg_update", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
-    x(i, j, k) += alpha * p(i, j, k);
-    const Real v = r(i, j, k) - alpha * q(i, j, k);
-    r(i, j, k) = v;
-    return v * v;
-  });
+repro::MaxAbs<1> cg_update(const Grid& g, Real alpha, const ScalarField& p, const ScalarField& q,
+                           const ScalarField& x, const ScalarField& r) {
+  repro::MaxAbs<1> mx;
+  par_reduce(
+      "mg::cg_update", g.cells(),
+      KOKKOS_LAMBDA(int i, int j, int k, repro::MaxAbs<1>& acc) {
+        x(i, j, k) += alpha * p(i, j, k);
+        const Real v = r(i, j, k) - alpha * q(i, j, k);
+        r(i, j, k) = v;
+        acc.add(0, v * v);
+      },
+      repro::Join<repro::MaxAbs<1>>(mx));
+  return mx;
 }
 
 void cg_direction(const Grid& g, const ScalarField& z, Real shift, const ScalarField& mask, Real beta,

@@ -158,3 +158,68 @@ TEST_CASE("repro::sums: one scale per sum, exact integers, zeros, tiny terms and
   CHECK(std::isnan(repro::sum(self, "repro::test_nan", c, KOKKOS_LAMBDA(int i, int, int) { return i == hot ? qnan : Real(1); })));
   CHECK(std::isnan(repro::sum(self, "repro::test_inf", c, KOKKOS_LAMBDA(int i, int, int) { return i == hot ? -inf : Real(1); })));
 }
+
+// The two-conversion split of Words::add against the plain three-word loop
+// (trunc, subtract, scale by 2^30, three times): the same three words for
+// every term, so the same integer total and the same bits as before it.
+TEST_CASE("repro::Words::add splits every term into the words of the three-step truncation", "[repro][unit]") {
+  auto reference = [](Real t, Real s0, Real s1, std::int64_t w[3]) {
+    Real y = t * s0 * s1;
+    for (int b = 0; b < 3; ++b) {
+      const std::int64_t q = std::int64_t(y);
+      w[b] = q;
+      y = (y - Real(q)) * Real(std::int64_t(1) << repro::kWordBits);
+    }
+  };
+  long checked = 0;
+  for (long l = 0; l < 200000; ++l) {
+    // terms up to max |t| = m, with m's scale; a few at exactly +-m and
+    // just below it, the rest spread over 80 binades and at the truncation edge
+    const Real m = std::pow(2.0, double(long(mix(std::uint64_t(l) + 77) % 200) - 100));
+    const repro::Scale sc = repro::scale_for(m);
+    Real t = term(l) * 1e-20 * m;  // |t| <= m
+    if (l % 11 == 0) t = (l & 1) ? -m : m;
+    if (l % 13 == 0) t = std::nextafter(m, 0.0) * ((l & 2) ? -1 : 1);
+    if (l % 17 == 0) t = std::ldexp(Real(1), sc.e - 91) * ((l & 4) ? -3 : 3);  // around the last word's unit
+    repro::Words<1> w;
+    w.add(0, t, sc.s0, sc.s1);
+    std::int64_t ref[3];
+    reference(t, sc.s0, sc.s1, ref);
+    for (int b = 0; b < 3; ++b) REQUIRE(w.w[0][b] == ref[b]);
+    ++checked;
+  }
+  CHECK(checked == 200000);
+}
+
+// sums_scaled with the local maxima from the caller's own kernel gives the
+// bits of sums (the fused scale pass of the pressure CG).
+TEST_CASE("repro::sums_scaled with the terms' own maxima equals sums", "[repro][unit]") {
+  const Grid g = make_global_grid(2, {{64, 48, 1}}, 1.0 / 64, {{0, 0, 0}}, 1);
+  ScalarField f = make_cell_field(g, "repro::scaled");
+  auto h = Kokkos::create_mirror_view(f);
+  long l = 0;
+  for (int j = 0; j < g.extent(1); ++j)
+    for (int i = 0; i < g.extent(0); ++i) h(i, j, 0) = term(l++);
+  Kokkos::deep_copy(f, h);
+  const repro::LocalComm c;
+  Real two_pass[2], fused[2];
+  auto terms = KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
+    t[0] = f(i, j, k);
+    t[1] = f(i, j, k) * f(i, j, k);
+  };
+  repro::sums<2>(c, "repro::two_pass", g.cells(), terms, two_pass);
+  repro::MaxAbs<2> mx;
+  par_reduce(
+      "repro::max", g.cells(),
+      KOKKOS_LAMBDA(int i, int j, int k, repro::MaxAbs<2>& acc) {
+        Real t[2];
+        terms(i, j, k, t);
+        acc.add(0, t[0]);
+        acc.add(1, t[1]);
+      },
+      repro::Join<repro::MaxAbs<2>>(mx));
+  repro::sums_scaled<2>(c, "repro::fused", g.cells(), terms, mx, fused);
+  CHECK(fused[0] == two_pass[0]);
+  CHECK(fused[1] == two_pass[1]);
+  CHECK(two_pass[1] > 0);
+}
