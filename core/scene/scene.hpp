@@ -78,6 +78,7 @@ struct Scene {
     bool vof_open_polygon = true;  // drum: PLIC in the open part of a cut cell (docs/vof.md)
     int picard = 0;           // extra Picard passes on the lagged viscosity
     std::string emptied_pressure = "air";  // p^n of cells the VoF emptied: keep, reset, air, scale or blend (docs/stepper.md)
+    Real emptied_blend_alpha = 0.1;        // blend: a cell ending above this alpha keeps p^n (a_e, docs/stepper.md)
     // The solvers' own defaults (test_scene_solver_keys checks they agree
     // with StepperOptions and viscous::ViscousOptions); docs/viscous.md.
     int poisson_max_iterations = 200;

@@ -70,6 +70,8 @@ void visit_scene_keys(S& s, F&& f) {
     "drum: the PLIC plane of a cut cell in its open polygon (default; false: the whole cell)");
   f("solver", "emptied_pressure", s.solver.emptied_pressure, opt,
     "p^n of cells the VoF step emptied: keep, reset (0), air (air at rest), scale or blend");
+  f("solver", "emptied_blend_alpha", s.solver.emptied_blend_alpha, opt,
+    "blend: cells ending above this alpha keep p^n (a_e, in (0, 1])");
   f("solver", "poisson_max_iterations", s.solver.poisson_max_iterations, opt,
     "most MG-CG iterations of the pressure solve");
   f("solver", "viscous_max_cycles", s.solver.viscous_max_cycles, opt, "most preconditioned cycles of the viscous solve");

@@ -135,6 +135,8 @@ void check_numerics(const Scene& s) {
   require_positive("time.dt_max", t.dt_max);
   require_open("solver.poisson_tol", s.solver.poisson_tol, 0, 1);
   require_open("solver.viscous_tol", s.solver.viscous_tol, 0, 1);
+  if (!(s.solver.emptied_blend_alpha > 0 && s.solver.emptied_blend_alpha <= 1))
+    fail("solver.emptied_blend_alpha", s.solver.emptied_blend_alpha, "must be in (0, 1]");
   require_range("solver.picard", s.solver.picard, 0, 100);
   require_range("solver.poisson_max_iterations", s.solver.poisson_max_iterations, 1, 100000);
   require_range("solver.viscous_max_cycles", s.solver.viscous_max_cycles, 1, 100000);

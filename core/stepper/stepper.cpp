@@ -37,6 +37,7 @@ StepperOptions stepper_options(const Scene& scene) {
   o.start_rotating = scene.init.motion == "solid-body";
   o.picard = scene.solver.picard;
   o.emptied_pressure = emptied_mode(scene.solver.emptied_pressure);
+  o.emptied_blend_alpha = scene.solver.emptied_blend_alpha;
   o.vof_open_polygon = scene.solver.vof_open_polygon;
   o.poisson_max_iterations = scene.solver.poisson_max_iterations;
   o.viscous_max_cycles = scene.solver.viscous_max_cycles;
@@ -367,6 +368,7 @@ void Stepper::advect(Real dt, StepStats& out) {
   in.mode = opt_.emptied_pressure;
   in.air_alpha = kAirAlpha;
   in.rho_air = mix_.rho_air;
+  in.blend_alpha = opt_.emptied_blend_alpha;
   if (in.mode != momentum::EmptiedMode::reset) {
     // As repro::sums: the same bits on any rank count (core/repro_sum.hpp).
     // air: <Phi> over the pure-air cells of alpha^n; blend: its continuous

@@ -175,6 +175,8 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   const StepperOptions d = stepper_options(santos_2d(32, 1.45, 0.314));
   CHECK(d.poisson_max_iterations == so.poisson_max_iterations);
   CHECK(d.emptied_pressure == so.emptied_pressure);
+  CHECK(d.emptied_blend_alpha == so.emptied_blend_alpha);
+  CHECK(so.emptied_blend_alpha == momentum::EmptiedInputs{}.blend_alpha);
   CHECK(d.vof_open_polygon == so.vof_open_polygon);
   CHECK(d.viscous_max_cycles == so.viscous_max_cycles);
   CHECK(d.viscous.pre_sweeps == vo.pre_sweeps);
