@@ -129,7 +129,7 @@ ViscousSolver::ViscousSolver(const Decomposition& dec, const ViscousDomain& dom,
     if (opt_.assembled) L.st = allocate_stencil(g);
     if (opt_.assembled && opt_.stiff_sweeps > 0 && int(lv_.size()) < opt_.stiff_levels)
       for (int f = 0; f < g.dim; ++f)
-        for (int c = 0; c < 2; ++c) L.stiff_list[f][c] = View1<int>("viscous::stiff_list", 0);  // grown by list_faces
+        for (int c = 0; c < 2; ++c) L.stiff_list[f][c] = View1<long>("viscous::stiff_list", 0);  // grown by list_faces
     lv_.push_back(L);
     Grid c;
     Real3 hi_c = hi;

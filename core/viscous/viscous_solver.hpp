@@ -145,7 +145,7 @@ class ViscousSolver {
     FaceField x, b, r;  // level 0: b points at the vector being preconditioned, r is rk_
     IntField stiff[3];  // faces of the local relaxation (ViscousOptions::stiff_sweeps)
     ViscousStencil st;  // assembled rows (ViscousOptions::assembled)
-    View1<int> stiff_list[3][2];  // assembled: the stiff faces per family and colour
+    View1<long> stiff_list[3][2];  // assembled: the stiff faces per family and colour
     int stiff_count[3][2] = {{0, 0}, {0, 0}, {0, 0}};
     View1<int> edge_list[3][18];  // corner_sweeps: the edges per orientation and colour
     int edge_count[3][18] = {};

@@ -77,6 +77,8 @@ void smooth_edges_k(const ViscousCoef& c, const ViscousStencil& st, const FaceFi
   constexpr int ai = A == 0, aj = A == 1, ak = A == 2, bi = B == 0, bj = B == 1, bk = B == 2;
   constexpr int sab = 2 * D + 1 + 4 * (B - 1), sba = 2 * D + 1 + 4 * A;
   const FaceAccess xa = face_access(x);
+  const FlatRows<D, A> ra(st.s[A], xa);  // the rows as the point sweeps read them (viscous_stencil.hpp)
+  const FlatRows<D, B> rb(st.s[B], xa);
   const View4<Real> sa = st.s[A], sb = st.s[B];
   const ScalarField xa_ = x[A], xb_ = x[B], ba = b[A], bb = b[B];
   const IntField aa = c.act[A], ab = c.act[B];
@@ -89,10 +91,10 @@ void smooth_edges_k(const ViscousCoef& c, const ViscousStencil& st, const FaceFi
     const int i = list(n) & mask, j = (list(n) >> sh) & mask, k = list(n) >> (2 * sh);
     const int i0 = i - bi, j0 = j - bj, k0 = k - bk;  // q - e_b
     const int i2 = i - ai, j2 = j - aj, k2 = k - ak;  // q - e_a
-    Real res[4] = {ba(i0, j0, k0) - stencil_row<D, A>(sa, xa, i0, j0, k0),
-                   ba(i, j, k) - stencil_row<D, A>(sa, xa, i, j, k),
-                   bb(i2, j2, k2) - stencil_row<D, B>(sb, xa, i2, j2, k2),
-                   bb(i, j, k) - stencil_row<D, B>(sb, xa, i, j, k)};
+    Real res[4] = {ba(i0, j0, k0) - ra.row(ra.index(A, i0, j0, k0), i0, j0, k0),
+                   ba(i, j, k) - ra.row(ra.index(A, i, j, k), i, j, k),
+                   bb(i2, j2, k2) - rb.row(rb.index(B, i2, j2, k2), i2, j2, k2),
+                   bb(i, j, k) - rb.row(rb.index(B, i, j, k), i, j, k)};
     Real M[4][4] = {
         {sa(i0, j0, k0, 0), sa(i0, j0, k0, 2 + 2 * B), sa(i0, j0, k0, sab + 3), sa(i0, j0, k0, sab + 2)},
         {sa(i, j, k, 1 + 2 * B), sa(i, j, k, 0), sa(i, j, k, sab + 1), sa(i, j, k, sab)},

@@ -3,12 +3,33 @@
 // are instantiated per (dim, family) so that every slot offset is a
 // compile-time constant: a row is then 2 NS loads and NS fused multiply-adds.
 
+#include <stdexcept>
+
 #include "core/par_for.hpp"
 #include "kernels/viscous/viscous_ops.hpp"
 
 namespace drum::viscous {
 
 namespace {
+
+// Storage indices (i, j, k) of a listed face in one long (21 bits each): the
+// list sweep recovers them with shifts, not divisions.
+KOKKOS_FORCEINLINE_FUNCTION long pack_face(int i, int j, int k) { return long(i) | (long(j) << 21) | (long(k) << 42); }
+KOKKOS_FORCEINLINE_FUNCTION void unpack_face(long p, int& i, int& j, int& k) {
+  i = int(p & 0x1fffff);
+  j = int((p >> 21) & 0x1fffff);
+  k = int(p >> 42);
+}
+
+// The storage of u and of v index alike (the flat kernels index both with one L).
+void check_layout(const ScalarField& u, const ScalarField& v) {
+  if (u.stride(0) != 1 || u.stride(1) != v.stride(1) || u.stride(2) != v.stride(2) || u.extent(2) != v.extent(2))
+    throw std::logic_error("viscous: face fields of one family with different layouts");
+}
+void check_layout(const IntField& u, const ScalarField& v) {
+  if (u.stride(0) != 1 || u.stride(1) != v.stride(1) || u.stride(2) != v.stride(2) || u.extent(2) != v.extent(2))
+    throw std::logic_error("viscous: face fields of one family with different layouts");
+}
 
 // Calls K<D, F>::run(args...) for the runtime (dim, f).
 template <template <int, int> class K, class... Args>
@@ -26,11 +47,12 @@ void dispatch(int dim, int f, Args&&... args) {
 template <int D, int F>
 struct ApplyK {
   static void run(const Grid& g, const ViscousStencil& st, const FaceField& x, const FaceField& y) {
-    const FaceAccess xa = face_access(x);
-    const View4<Real> s = st.s[F];
-    const ScalarField yf = y[F];
+    const FlatRows<D, F> a(st.s[F], face_access(x));
+    Real* const yf = y[F].data();
+    check_layout(y[F], x[F]);
     par_for("viscous::apply_stencil", g.faces(F), KOKKOS_LAMBDA(const int i, const int j, const int k) {
-      yf(i, j, k) = stencil_row<D, F>(s, xa, i, j, k);
+      const long L = a.index(F, i, j, k);
+      yf[L] = a.row(L, i, j, k);
     });
   }
 };
@@ -39,12 +61,16 @@ template <int D, int F>
 struct ResidualK {
   static void run(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                   const FaceField& b, const FaceField& r) {
-    const FaceAccess xa = face_access(x);
-    const View4<Real> s = st.s[F];
-    const ScalarField bf = b[F], rf = r[F];
-    const IntField act = c.act[F];
+    const FlatRows<D, F> a(st.s[F], face_access(x));
+    const Real* const bf = b[F].data();
+    Real* const rf = r[F].data();
+    const int* const act = c.act[F].data();
+    check_layout(b[F], x[F]);
+    check_layout(r[F], x[F]);
+    check_layout(c.act[F], x[F]);
     par_for("viscous::residual_stencil", g.faces(F), KOKKOS_LAMBDA(const int i, const int j, const int k) {
-      rf(i, j, k) = act(i, j, k) ? bf(i, j, k) - stencil_row<D, F>(s, xa, i, j, k) : Real(0);
+      const long L = a.index(F, i, j, k);
+      rf[L] = act[L] ? bf[L] - a.row(L, i, j, k) : Real(0);
     });
   }
 };
@@ -55,9 +81,12 @@ template <int D, int F>
 struct SmoothK {
   static void run(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                   const FaceField& b, int colour, const IntField& mask, bool masked) {
-    const FaceAccess xa = face_access(x);
-    const View4<Real> s = st.s[F];
-    const ScalarField xf = x[F], bf = b[F], d = c.inv_diag[F];
+    const FlatRows<D, F> a(st.s[F], face_access(x));
+    Real* const xf = x[F].data();
+    const Real* const bf = b[F].data();
+    const Real* const d = c.inv_diag[F].data();
+    check_layout(b[F], x[F]);
+    check_layout(c.inv_diag[F], x[F]);
     const Range3 fr = g.faces(F);
     Range3 r = fr;
     r.lo[0] = 0;
@@ -68,7 +97,8 @@ struct SmoothK {
       const int i = lo0 + ((par + j + k) & 1) + 2 * ii;
       if (i >= hi0) return;
       if (masked && !mask(i, j, k)) return;
-      xf(i, j, k) += (bf(i, j, k) - stencil_row<D, F>(s, xa, i, j, k)) * d(i, j, k);
+      const long L = a.index(F, i, j, k);
+      xf[L] += (bf[L] - a.row(L, i, j, k)) * d[L];
     });
   }
 };
@@ -98,49 +128,53 @@ struct AssembleK {
 // The faces of one colour of a list (list_faces), in list order.
 template <int D, int F>
 struct SmoothListK {
-  static void run(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
-                  const FaceField& b, const View1<int>& list, int count) {
-    const FaceAccess xa = face_access(x);
-    const View4<Real> s = st.s[F];
-    const ScalarField xf = x[F], bf = b[F], d = c.inv_diag[F];
-    const Range3 fr = g.faces(F);
-    const int lo0 = fr.lo[0], lo1 = fr.lo[1], lo2 = fr.lo[2], nx = fr.extent(0), ny = fr.extent(1);
+  static void run(const Grid&, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
+                  const FaceField& b, const View1<long>& list, int count) {
+    const FlatRows<D, F> a(st.s[F], face_access(x));
+    Real* const xf = x[F].data();
+    const Real* const bf = b[F].data();
+    const Real* const d = c.inv_diag[F].data();
+    check_layout(b[F], x[F]);
+    check_layout(c.inv_diag[F], x[F]);
     Range3 r;
     r.lo[0] = r.lo[1] = r.lo[2] = 0;
     r.hi[0] = count;
     r.hi[1] = r.hi[2] = 1;
     par_for("viscous::smooth_list", r, KOKKOS_LAMBDA(const int n, const int, const int) {
-      const int l = list(n);
-      const int i = lo0 + l % nx, j = lo1 + (l / nx) % ny, k = lo2 + l / (nx * ny);
-      xf(i, j, k) += (bf(i, j, k) - stencil_row<D, F>(s, xa, i, j, k)) * d(i, j, k);
+      int i, j, k;
+      unpack_face(list(n), i, j, k);
+      const long L = a.index(F, i, j, k);
+      xf[L] += (bf[L] - a.row(L, i, j, k)) * d[L];
     });
   }
 };
 
 }  // namespace
 
-int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<int>& list) {
+int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<long>& list) {
   const Range3 fr = g.faces(f);
   const int lo0 = fr.lo[0], lo1 = fr.lo[1], lo2 = fr.lo[2], nx = fr.extent(0), ny = fr.extent(1);
   const int par = g.offset[0] - g.ng[0] + g.offset[1] - g.ng[1] + g.offset[2] - g.ng[2];
   const long n = fr.size();
+  for (int a = 0; a < 3; ++a)
+    if (g.face_extent(f, a) >= (1 << 21)) throw std::length_error("viscous::list_faces: axis too long to pack");
   // Count first: the list grows to the most faces seen so far (stiff faces
   // are a thin layer; a list as long as the faces was 24 B per 3D cell).
   const long count = par_scan("viscous::count_faces", n, KOKKOS_LAMBDA(const long l, long& pos, const bool) {
     const int i = lo0 + int(l % nx), j = lo1 + int((l / nx) % ny), k = lo2 + int(l / (long(nx) * ny));
     if (((i + j + k + par) & 1) == colour && mask(i, j, k)) ++pos;
   });
-  if (long(list.extent(0)) < count) list = View1<int>(list.label(), count);
+  if (long(list.extent(0)) < count) list = View1<long>(list.label(), count);
   return int(par_scan("viscous::list_faces", n, KOKKOS_LAMBDA(const long l, long& pos, const bool final) {
     const int i = lo0 + int(l % nx), j = lo1 + int((l / nx) % ny), k = lo2 + int(l / (long(nx) * ny));
     if (((i + j + k + par) & 1) != colour || !mask(i, j, k)) return;
-    if (final) list(pos) = int(l);
+    if (final) list(pos) = pack_face(i, j, k);
     ++pos;
   }));
 }
 
 void smooth_list(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
-                 const FaceField& b, int f, const View1<int>& list, int count) {
+                 const FaceField& b, int f, const View1<long>& list, int count) {
   if (count > 0) dispatch<SmoothListK>(g.dim, f, g, c, st, x, b, list, count);
 }
 

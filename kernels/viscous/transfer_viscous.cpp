@@ -104,42 +104,69 @@ void prolong_add(const Transfer& t, const FaceField& x_coarse, const ViscousCoef
   }
 }
 
+namespace {
+
+// restrict_residual for one (dim, family): the window's bounds are then
+// compile-time constants and its loops unroll. The taps along axis a depend
+// on the fine index along a alone, so the weights of the window's 4 (3 along
+// f) offsets per axis are formed once per coarse face instead of face_taps
+// for each of its 12 (2D) / 48 (3D) fine faces (issue 8: restrict_residual
+// was 9 % of a santos 2D N = 80 step). The products and the sum are
+// face_taps' / tap_weight's, in their order: the same bits.
+template <int D, int F>
+void restrict_family(const Grid& fg, const Grid& cg, const WallSpec& w, bool sides, const ScalarField& rf,
+                     const ScalarField& bc, const IntField& act, const IntField& act_f) {
+  constexpr Real norm = D == 3 ? Real(0.125) : Real(0.25);
+  const int ni = act_f.extent_int(0), nj = act_f.extent_int(1), nk = act_f.extent_int(2);
+  par_for("viscous::restrict_residual", cg.faces(F), KOKKOS_LAMBDA(const int I, const int J, const int K) {
+    if (!act(I, J, K)) { bc(I, J, K) = 0; return; }
+    const int C[3] = {I, J, K};
+    // window offsets along each axis: -1 .. 2 across, -1 .. 1 along F, 0 along z in 2D
+    const int lo[3] = {-1, -1, D == 3 ? -1 : 0};
+    const int hi[3] = {F == 0 ? 1 : 2, F == 1 ? 1 : 2, D == 3 ? (F == 2 ? 1 : 2) : 0};
+    int base[3];
+    for (int a = 0; a < 3; ++a) base[a] = a < D ? 2 * (C[a] - cg.ng[a]) + fg.ng[a] : C[a];
+    Real wt[3][4];
+    for (int a = 0; a < 3; ++a)
+      for (int o = lo[a]; o <= hi[a]; ++o) {
+        Taps t;
+        if (a < D) {
+          t = prolong_taps(fg, cg, a, F, base[a] + o);
+          if (sides) side_taps(w, cg, a, F, t);
+        } else {
+          t.n = 1; t.idx[0] = base[a] + o; t.w[0] = 1;
+        }
+        wt[a][o - lo[a]] = tap_weight(t, C[a]);
+      }
+    Real s = 0;
+    for (int c = lo[2]; c <= hi[2]; ++c)
+      for (int bb = lo[1]; bb <= hi[1]; ++bb)
+        for (int a = lo[0]; a <= hi[0]; ++a) {
+          const int i = base[0] + a, j = base[1] + bb, k = base[2] + c;
+          // ceil(n / 2) coarse cells: the last one's window may end past the fine storage
+          if (i >= ni || j >= nj || k >= nk || !act_f(i, j, k)) continue;
+          s += wt[0][a - lo[0]] * wt[1][bb - lo[1]] * wt[2][c - lo[2]] * rf(i, j, k);
+        }
+    bc(I, J, K) = norm * s;
+  });
+}
+
+}  // namespace
+
 // The transpose of prolong_add / 2^dim: every active fine face in the window
 // of the coarse face (offsets -1 .. 2 across, -1 .. 1 along f) adds its
 // residual times the weight with which it reads this coarse face.
 void restrict_residual(const Transfer& t, const ViscousCoef& fine, const FaceField& r, const ViscousCoef& coarse,
                        const FaceField& b) {
-  const Grid fg = t.fine, cg = t.coarse;
-  const WallSpec w = fine.walls;
+  const Grid& fg = t.fine;
+  const Grid& cg = t.coarse;
   const bool sides = t.side_taps != 0;
-  const int dim = fg.dim;
-  const Real norm = dim == 3 ? Real(0.125) : Real(0.25);
-  for (int f = 0; f < dim; ++f) {
-    const ScalarField rf = r[f], bc = b[f];
-    const IntField act = coarse.act[f], act_f = fine.act[f];
-    const int ni = act_f.extent_int(0), nj = act_f.extent_int(1), nk = act_f.extent_int(2);
-    par_for("viscous::restrict_residual", cg.faces(f), KOKKOS_LAMBDA(const int I, const int J, const int K) {
-      if (!act(I, J, K)) { bc(I, J, K) = 0; return; }
-      const int C[3] = {I, J, K};
-      int base[3], lo[3], hi[3];
-      for (int a = 0; a < 3; ++a) {
-        base[a] = a < dim ? 2 * (C[a] - cg.ng[a]) + fg.ng[a] : C[a];
-        lo[a] = a >= dim ? 0 : -1;
-        hi[a] = a >= dim ? 0 : (a == f ? 1 : 2);
-      }
-      Real s = 0;
-      for (int c = lo[2]; c <= hi[2]; ++c)
-        for (int bb = lo[1]; bb <= hi[1]; ++bb)
-          for (int a = lo[0]; a <= hi[0]; ++a) {
-            const int i = base[0] + a, j = base[1] + bb, k = base[2] + c;
-            // ceil(n / 2) coarse cells: the last one's window may end past the fine storage
-            if (i >= ni || j >= nj || k >= nk || !act_f(i, j, k)) continue;
-            Taps tp[3];
-            face_taps(fg, cg, w, sides, f, i, j, k, tp);
-            s += tap_weight(tp[0], I) * tap_weight(tp[1], J) * tap_weight(tp[2], K) * rf(i, j, k);
-          }
-      bc(I, J, K) = norm * s;
-    });
+  for (int f = 0; f < fg.dim; ++f) {
+    if (fg.dim == 2 && f == 0) restrict_family<2, 0>(fg, cg, fine.walls, sides, r[f], b[f], coarse.act[f], fine.act[f]);
+    else if (fg.dim == 2) restrict_family<2, 1>(fg, cg, fine.walls, sides, r[f], b[f], coarse.act[f], fine.act[f]);
+    else if (f == 0) restrict_family<3, 0>(fg, cg, fine.walls, sides, r[f], b[f], coarse.act[f], fine.act[f]);
+    else if (f == 1) restrict_family<3, 1>(fg, cg, fine.walls, sides, r[f], b[f], coarse.act[f], fine.act[f]);
+    else restrict_family<3, 2>(fg, cg, fine.walls, sides, r[f], b[f], coarse.act[f], fine.act[f]);
   }
 }
 

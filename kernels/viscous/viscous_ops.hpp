@@ -87,10 +87,10 @@ void smooth_colour(const Grid& g, const ViscousCoef& c, const ViscousStencil& st
 void smooth_colour_masked(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                           const FaceField& b, int f, int colour, const IntField& mask);
 // Stream compaction of the faces of family f, colour `colour` (global index
-// parity) with mask != 0 into list (linear indices over g.faces(f), in
-// index order; list is reallocated, same label, when shorter than the
-// count); returns the count.
-int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<int>& list);
+// parity) with mask != 0 into list (storage indices i, j, k packed 21 bits
+// each, in index order; list is reallocated, same label, when shorter than
+// the count); returns the count.
+int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<long>& list);
 // Edge blocks (block_viscous.cpp; 2D: the cell corners, e = 2 only): the
 // edges parallel to axis e of colour (ga mod 3) + 3 (gb mod 3) [+ 9 (ge mod
 // 2) in 3D] (a < b the other two axes; edge_colours(dim) colours) touching a
@@ -105,7 +105,7 @@ void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st,
                   const FaceField& b, int e, const View1<int>& list, int count);
 // One Gauss-Seidel update of the first `count` faces of list (one colour).
 void smooth_list(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
-                 const FaceField& b, int f, const View1<int>& list, int count);
+                 const FaceField& b, int f, const View1<long>& list, int count);
 
 // Vector kernels (the global dot of face fields is viscous::global_dot,
 // core/viscous/global_dot.hpp: a reproducible sum over all ranks).

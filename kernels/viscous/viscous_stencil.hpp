@@ -18,6 +18,8 @@
 // every boundary kind). Inactive rows: S = identity (slot 0 = 1).
 #pragma once
 
+#include <stdexcept>
+
 #include "kernels/viscous/viscous_point.hpp"
 
 namespace drum::viscous {
@@ -128,5 +130,56 @@ KOKKOS_FORCEINLINE_FUNCTION Real stencil_row(const View4<Real>& s, const FaceAcc
   }
   return y;
 }
+
+// The same row on raw pointers and linear storage indices (issue 8): the
+// View accessors of stencil_row re-derive i + s1 j + s2 k (runtime
+// strides, loaded from the closure) for each of the 2 NS reads, and that
+// index arithmetic, not memory, was most of the colour sweep's time (perf
+// annotate of SmoothK, santos 2D 80). Here the face's index is formed once
+// per family and every tap is a constant offset from it. The products and
+// sums are stencil_row's, in its order: the same bits.
+template <int D, int F>
+struct FlatRows {
+  const Real* s;  // slot n of the face at storage index L: s[L + n ps]
+  long ps;
+  const Real* x[3];  // family a at (i, j, k): x[a][i + st[a][1] j + st[a][2] k]
+  long st[3][3];     // st[a][b]: stride of family a's storage along axis b (st[a][0] = 1)
+
+  // Checks that the rows share family F's storage layout (one index for both).
+  FlatRows(const View4<Real>& sv, const FaceAccess& xa) : s(sv.data()), ps(long(sv.stride(3))) {
+    for (int a = 0; a < 3; ++a) {
+      const bool on = a < D;
+      x[a] = on ? xa.comp[a].data() : nullptr;
+      st[a][0] = 1;
+      st[a][1] = on ? long(xa.comp[a].stride(1)) : 0;
+      st[a][2] = on ? long(xa.comp[a].stride(2)) : 0;
+    }
+    if (long(sv.stride(0)) != 1 || long(sv.stride(1)) != st[F][1] || long(sv.stride(2)) != st[F][2] ||
+        long(xa.comp[F].stride(0)) != 1)
+      throw std::logic_error("viscous::FlatRows: stencil and face storage differ in layout");
+  }
+  KOKKOS_FORCEINLINE_FUNCTION long index(int a, int i, int j, int k) const { return i + st[a][1] * j + st[a][2] * k; }
+
+  // (A x)_F at the face of storage index L (= index(F, i, j, k)).
+  KOKKOS_FORCEINLINE_FUNCTION Real row(long L, int i, int j, int k) const {
+    const Real* xf = x[F];
+    const Real* r = s + L;
+    const long sy = st[F][1], sz = st[F][2];
+    Real y = r[0] * xf[L];
+    y += r[ps] * xf[L - 1] + r[2 * ps] * xf[L + 1];
+    y += r[3 * ps] * xf[L - sy] + r[4 * ps] * xf[L + sy];
+    if (D == 3) y += r[5 * ps] * xf[L - sz] + r[6 * ps] * xf[L + sz];
+    int n = 2 * D + 1;
+    for (int a = 0; a < D; ++a) {
+      if (a == F) continue;
+      const Real* xa = x[a];
+      const long La = index(a, i, j, k), sf = st[a][F], sa = st[a][a];
+      y += r[n * ps] * xa[La] + r[(n + 1) * ps] * xa[La - sf] + r[(n + 2) * ps] * xa[La + sa] +
+           r[(n + 3) * ps] * xa[La + sa - sf];
+      n += 4;
+    }
+    return y;
+  }
+};
 
 }  // namespace drum::viscous
