@@ -1,12 +1,19 @@
 // The one place that decides the parallel policy of grid kernels.
 //
 // par_for(label, range, f) calls f(i, j, k) for every index of a Range3 on
-// the default execution space; a range of extent 1 in z (2D scenes) runs as a
-// rank-2 MDRange so that 2D scenes pay no z work. Iteration is x fastest to
-// match the LayoutLeft fields. Labels follow "area::kernel".
+// the default execution space. Iteration is x fastest to match the
+// LayoutLeft fields. Labels follow "area::kernel".
+//
+// On a device the range is an MDRange (rank 2 when the z extent is 1, so
+// that 2D scenes pay no z work). On a host space (Serial, OpenMP, Threads)
+// the work items are the x rows, each a plain loop over i: the compiler
+// sees a contiguous inner loop it can vectorise and hoist, which the host
+// MDRange's tile iteration hides from it (1.2-1.35x on whole runs in
+// Serial, same bits; perf/README.md "Host rows").
 #pragma once
 
 #include <string>
+#include <type_traits>
 
 #include "core/range.hpp"
 
@@ -15,10 +22,31 @@ namespace drum {
 using Policy2 = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<2, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>;
 using Policy3 = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>;
 
+// True where the default execution space runs on the host (rows policy).
+constexpr bool kHostRows = std::is_same<ExecSpace::memory_space, Kokkos::HostSpace>::value;
+
+// The rows of a Range3: row l in [0, extent(1) * extent(2)) is (j, k).
+struct Rows {
+  int j0, k0, nj;
+  KOKKOS_INLINE_FUNCTION int j(const long l) const { return j0 + int(l % nj); }
+  KOKKOS_INLINE_FUNCTION int k(const long l) const { return k0 + int(l / nj); }
+};
+
+inline Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<long>> row_policy(const Range3& r) {
+  return Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<long>>(0, long(r.extent(1)) * r.extent(2));
+}
+
 template <class F>
 void par_for(const std::string& label, const Range3& r, const F& f) {
   if (r.empty()) return;
-  if (r.extent(2) == 1) {
+  if constexpr (kHostRows) {
+    const Rows rows{r.lo[1], r.lo[2], r.extent(1)};
+    const int i0 = r.lo[0], i1 = r.hi[0];
+    Kokkos::parallel_for(label, row_policy(r), [=](const long l) {
+      const int j = rows.j(l), k = rows.k(l);
+      for (int i = i0; i < i1; ++i) f(i, j, k);
+    });
+  } else if (r.extent(2) == 1) {
     const int k0 = r.lo[2];
     Kokkos::parallel_for(
         label, Policy2({r.lo[0], r.lo[1]}, {r.hi[0], r.hi[1]}),
@@ -39,7 +67,17 @@ void par_reduce(const std::string& label, const Range3& r, const F& f, const Red
     reducer.reference() = v;
     return;
   }
-  if (r.extent(2) == 1) {
+  if constexpr (kHostRows) {
+    const Rows rows{r.lo[1], r.lo[2], r.extent(1)};
+    const int i0 = r.lo[0], i1 = r.hi[0];
+    Kokkos::parallel_reduce(
+        label, row_policy(r),
+        [=](const long l, typename Reducer::value_type& acc) {
+          const int j = rows.j(l), k = rows.k(l);
+          for (int i = i0; i < i1; ++i) f(i, j, k, acc);
+        },
+        reducer);
+  } else if (r.extent(2) == 1) {
     const int k0 = r.lo[2];
     Kokkos::parallel_reduce(
         label, Policy2({r.lo[0], r.lo[1]}, {r.hi[0], r.hi[1]}),

@@ -104,7 +104,9 @@ TEST_CASE("geometry and flat bed are identical on 1, 2 and 4 ranks", "[geometry]
         continue;
       }
       CHECK(open == ref_open);
-      CHECK(std::fabs(vol - ref_vol) <= 1e-15 * ref_vol);  // only the summation order differs
+      // Only the summation order differs (per rank, then across ranks): a
+      // few thousand terms give a few ulp, far below the n eps bound (~1e-12).
+      CHECK(std::fabs(vol - ref_vol) <= 1e-14 * ref_vol);
       for (const auto& kv : ref) {
         CAPTURE(kv.first);
         const std::vector<Real>& g = got.at(kv.first);
