@@ -9,6 +9,8 @@
 #include "core/cli/list_parser.hpp"
 #include "core/cli/out_dir.hpp"
 #include "core/converge/converge.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/checkpoint.hpp"
 #include "core/scene/text_values.hpp"
 
 namespace drum {
@@ -44,12 +46,32 @@ void check_restart(const std::string& dir) {
     throw InputError("--restart " + dir + ": no checkpoint.h5 in that folder");
 }
 
+// The scene a checkpoint's run was started with ("" for checkpoints written
+// before it was recorded): every rank reads the small metadata itself.
+std::string recorded_scene(const std::string& dir) {
+  try {
+    const io::Metadata m = io::read_checkpoint_metadata(dir + "/checkpoint.h5", MPI_COMM_SELF);
+    for (const auto& kv : m)
+      if (kv.first == "run.scene") return kv.second;
+  } catch (const io::IoError& e) {
+    throw InputError(std::string("--restart ") + dir + ": " + e.what());
+  }
+  return "";
+}
+
+// --restart DIR without --scene continues the checkpoint's own scene, with
+// the command line's options on top (--time extends it; physics that differ
+// from the checkpoint's are refused later, in run_command).
 RunOptions finish_run(const RawArgs& r, RunOptions o) {
-  o.scene = load_scene(o.scene_arg, o.overrides, o.scene_dirs);
-  o.out_dir = r.out.empty() ? "out/" + o.scene.name : r.out;
-  o.quiet = r.quiet;
   o.restart_dir = r.restart;
   if (!o.restart_dir.empty()) check_restart(o.restart_dir);
+  const std::string recorded = o.restart_dir.empty() || given(r, "--scene") ? "" : recorded_scene(o.restart_dir);
+  if (recorded.empty())
+    o.scene = load_scene(o.scene_arg, o.overrides, o.scene_dirs);
+  else
+    o.scene = load_scene_text(recorded, "--restart " + o.restart_dir + " (its scene)", "restart", o.overrides);
+  o.out_dir = r.out.empty() ? (o.restart_dir.empty() ? "out/" + o.scene.name : o.restart_dir) : r.out;
+  o.quiet = r.quiet;
   check_output_dir(o.out_dir);
   return o;
 }

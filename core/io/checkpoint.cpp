@@ -255,6 +255,18 @@ void check_header(hid_t f, const std::string& path, const Grid& g, const State& 
 
 }  // namespace
 
+Metadata read_checkpoint_metadata(const std::string& path, MPI_Comm comm) {
+  h5::Status st;
+  const std::string damaged = check_seal(path, kFormat, comm);
+  st.check(damaged.empty(), "cannot read checkpoint " + path + ": " + damaged);
+  st.raise(comm);
+  h5::Quiet quiet;
+  h5::Id file = h5::open_file(path, comm);
+  st.check(file.valid(), "cannot read checkpoint " + path + ": not an HDF5 file, or truncated or corrupt");
+  st.raise(comm);
+  return read_metadata(file.get());
+}
+
 CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, State& s,
                                const std::string& expected_scene_text) {
   int rank = 0;

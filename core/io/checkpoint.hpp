@@ -49,6 +49,11 @@ inline void write_checkpoint(const std::string& path, const Decomposition& d, co
   write_checkpoint(path, d.comm(), d.local_grid(), s, scene_text, metadata);
 }
 
+// The metadata alone, without a grid or a State (collective over comm):
+// what `--restart DIR` reads to rebuild the run's scene. IoError for an
+// unreadable or damaged file.
+Metadata read_checkpoint_metadata(const std::string& path, MPI_Comm comm);
+
 // Collective. s must be allocated for `local` (with c exactly when the
 // checkpoint has c); sets s.t and s.step. Ghost layers are left untouched.
 CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Grid& local, State& s,

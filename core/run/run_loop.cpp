@@ -179,6 +179,9 @@ void RunLoop::write_checkpoint() {
   st.wall_time_before = wall_time();
   st.to_metadata(m);
   m.emplace_back("run.snapshot_index", std::to_string(files_.next_snapshot()));
+  // The whole scene (end time and outputs too), so that `--restart DIR`
+  // alone continues this run; scene_text_ is the part a restart must match.
+  m.emplace_back("run.scene", scene_.canonical_toml());
   m.emplace_back("run.picture_index", std::to_string(picture_index_));
   m.emplace_back("run.granular_volume_0", io::format_roundtrip(start_fig_.granular_volume));
   m.emplace_back("run.granular_mass_0", io::format_roundtrip(mass0_));

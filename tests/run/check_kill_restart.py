@@ -9,7 +9,9 @@
    past the checkpoint and the clocks fire at the same steps).
 3. The same run sent SIGTERM after its first checkpoint: status 0, one line
    saying it was interrupted, summary "interrupted ...", a checkpoint at
-   the step the summary names; restarted to the end it equals the reference.
+   the step the summary names; restarted to the end with `--restart DIR`
+   alone (the scene recorded in the checkpoint) it equals the reference; a
+   different grid on top of it is refused with status 2.
 4. An output that cannot be written mid-run (a folder squatting on the
    name of the third snapshot): status 4, one line naming the file, and the
    files written before it (snapshots 0 and 1, the checkpoint) intact.
@@ -139,9 +141,16 @@ with tempfile.TemporaryDirectory() as tmp:
     expect(all(np.array_equal(a[0][k], b[0][k]) for k in FIELDS), "restart into a new folder differs from the reference")
     first = open(os.path.join(fresh, "steps.csv")).read().splitlines()[1].split(",")[0]
     expect(int(float(first)) == t_step + 1, f"new folder's steps.csv starts at step {first}, not {t_step + 1}")
-    r = run(term, "--restart", term)
-    expect(r.returncode == 0, f"restart after SIGTERM status {r.returncode}: {r.stderr}")
-    same_run(ref, term, "SIGTERM + restart")
+    # `--restart DIR` alone: the checkpoint's recorded scene (end time and
+    # output clocks included) and DIR as the output folder.
+    r = subprocess.run([EXE, "--restart", term, "--quiet"], capture_output=True, text=True, env=ENV, timeout=600)
+    expect(r.returncode == 0, f"restart after SIGTERM (--restart alone) status {r.returncode}: {r.stderr}")
+    same_run(ref, term, "SIGTERM + --restart alone")
+    # Physics on top of the recorded scene that differ from the checkpoint's: refused, nothing run.
+    r = subprocess.run([EXE, "--restart", term, "--cells", "48", "--time", "1"], capture_output=True, text=True,
+                       env=ENV, timeout=600)
+    expect(r.returncode == 2 and len(ours(r.stderr)) == 1 and "32x32x1" in r.stderr,
+           f"restart with another grid: status {r.returncode}: {r.stderr!r}")
 
     # 4. An unwritable output mid-run.
     blocked = os.path.join(tmp, "blocked")
