@@ -5,7 +5,8 @@
 # axial surface-velocity profile). Quick and smoke calls keep a drums3d.md
 # written by an earlier full call, else write a line saying how to make it.
 #   drums3d.sh smoke|quick|full OUTDIR
-# VAL_SCENES (space-separated scene names) and VAL_MAX_CELLS restrict a full
+# VAL_SCENES (space-separated scene names, or scene@omega for one speed of a
+# scene, e.g. "pohlman-long santos@1.45") and VAL_MAX_CELLS restrict a full
 # call to some scenes and meshes (a partial full run on a small machine; the
 # report lists the runs it has).
 set -euo pipefail
@@ -32,7 +33,8 @@ list="$OUT/drums3d_runs.txt" todo="$OUT/drums3d_todo.txt"
 : > "$list"
 : > "$todo"
 while read -r scene omega dur cells; do
-  if [ -n "${VAL_SCENES:-}" ] && [[ " $VAL_SCENES " != *" $scene "* ]]; then continue; fi
+  if [ -n "${VAL_SCENES:-}" ] && [[ " $VAL_SCENES " != *" $scene "* ]] &&
+     [[ " $VAL_SCENES " != *" $scene@$omega "* ]]; then continue; fi
   rev_over_8=$(/usr/bin/python3 -c "import math; print(2 * math.pi / $omega / 8)")
   for n in $cells; do
     dir="$OUT/runs/3d/$scene-w$omega-n$n"
