@@ -75,18 +75,32 @@ struct ResidualK {
   }
 };
 
+// One Gauss-Seidel update of x at a face, on raw pointers: the colour sweep
+// and the list sweep differ only in which faces they visit.
+template <int D, int F>
+struct GsUpdate {
+  FlatRows<D, F> a;
+  Real* x;
+  const Real* b;
+  const Real* d;
+  GsUpdate(const ViscousCoef& c, const ViscousStencil& st, const FaceField& xv, const FaceField& bv)
+      : a(st.s[F], face_access(xv)), x(xv[F].data()), b(bv[F].data()), d(c.inv_diag[F].data()) {
+    check_layout(bv[F], xv[F]);
+    check_layout(c.inv_diag[F], xv[F]);
+  }
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(int i, int j, int k) const {
+    const long L = a.index(F, i, j, k);
+    x[L] += (b[L] - a.row(L, i, j, k)) * d[L];
+  }
+};
+
 // One colour over half the x extent: i runs over the faces of that colour
 // only (no skipped iterations); inactive faces have inv_diag = 0.
 template <int D, int F>
 struct SmoothK {
   static void run(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                   const FaceField& b, int colour, const IntField& mask, bool masked) {
-    const FlatRows<D, F> a(st.s[F], face_access(x));
-    Real* const xf = x[F].data();
-    const Real* const bf = b[F].data();
-    const Real* const d = c.inv_diag[F].data();
-    check_layout(b[F], x[F]);
-    check_layout(c.inv_diag[F], x[F]);
+    const GsUpdate<D, F> gs(c, st, x, b);
     const Range3 fr = g.faces(F);
     Range3 r = fr;
     r.lo[0] = 0;
@@ -97,8 +111,7 @@ struct SmoothK {
       const int i = lo0 + ((par + j + k) & 1) + 2 * ii;
       if (i >= hi0) return;
       if (masked && !mask(i, j, k)) return;
-      const long L = a.index(F, i, j, k);
-      xf[L] += (bf[L] - a.row(L, i, j, k)) * d[L];
+      gs(i, j, k);
     });
   }
 };
@@ -130,12 +143,7 @@ template <int D, int F>
 struct SmoothListK {
   static void run(const Grid&, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                   const FaceField& b, const View1<long>& list, int count) {
-    const FlatRows<D, F> a(st.s[F], face_access(x));
-    Real* const xf = x[F].data();
-    const Real* const bf = b[F].data();
-    const Real* const d = c.inv_diag[F].data();
-    check_layout(b[F], x[F]);
-    check_layout(c.inv_diag[F], x[F]);
+    const GsUpdate<D, F> gs(c, st, x, b);
     Range3 r;
     r.lo[0] = r.lo[1] = r.lo[2] = 0;
     r.hi[0] = count;
@@ -143,8 +151,7 @@ struct SmoothListK {
     par_for("viscous::smooth_list", r, KOKKOS_LAMBDA(const int n, const int, const int) {
       int i, j, k;
       unpack_face(list(n), i, j, k);
-      const long L = a.index(F, i, j, k);
-      xf[L] += (bf[L] - a.row(L, i, j, k)) * d[L];
+      gs(i, j, k);
     });
   }
 };
