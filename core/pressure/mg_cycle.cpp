@@ -32,12 +32,20 @@ Real global_dot(const LevelComm& c, const Grid& g, const ScalarField& a, const S
   return out[0];
 }
 
-void PoissonSolver::smooth(int l, int sweeps, bool forward) {
+// x_zero: x is 0 on entry (the caller skipped set_zero), so the first
+// colour runs as smooth_red_black_zero: no halo exchange and no read of x
+// before it, the same bits.
+void PoissonSolver::smooth(int l, int sweeps, bool forward, bool x_zero) {
   MgLevel& L = levels_[l];
   for (int s = 0; s < sweeps; ++s)
     for (int c = 0; c < 2; ++c) {
+      const int colour = forward ? c : 1 - c;
+      if (x_zero && s == 0 && c == 0) {
+        mg::smooth_red_black_zero(L.g, L.A, L.x, L.b, colour);
+        continue;
+      }
       L.comm.exchange(L.g, L.x);
-      mg::smooth_red_black(L.g, L.A, L.x, L.b, forward ? c : 1 - c);
+      mg::smooth_red_black(L.g, L.A, L.x, L.b, colour);
     }
 }
 
@@ -86,9 +94,15 @@ void PoissonSolver::coarse_solve(int l) {
 }
 
 // One cycle on level l: improves x_l for A x_l = b_l (x_l may be nonzero).
-void PoissonSolver::cycle(int l, CycleType type) {
+// x_zero: x_l is 0 by definition and its memory not yet set (the first visit
+// of a level from the residual); the cycle writes every cell of it.
+void PoissonSolver::cycle(int l, CycleType type, bool x_zero) {
   MgLevel& L = levels_[l];
   if (!L.comm.member()) return;
+  if (x_zero && opt_.pre_smooth < 1) {  // no first half-sweep to fold the zero into
+    mg::set_zero(L.g, L.x);
+    x_zero = false;
+  }
   if (l + 1 == int(levels_.size())) { coarse_solve(l); return; }
   if (L.gather_next) {
     // Level l moves to rank 0 whole (the same grid, level l + 1 there): b
@@ -99,14 +113,14 @@ void PoissonSolver::cycle(int l, CycleType type) {
     // solves from zero on one rank).
     MgLevel& C = levels_[l + 1];
     L.agg.gather(L.b, C.b, -1);
-    L.agg.gather(L.x, C.x, -1);
-    if (C.comm.member()) cycle(l + 1, type);
+    if (!x_zero) L.agg.gather(L.x, C.x, -1);  // x_zero is the same on every rank
+    if (C.comm.member()) cycle(l + 1, type, x_zero);
     L.agg.scatter(C.x, L.x);
     return;
   }
   MgLevel& C = levels_[l + 1];
   const mg::Transfer t = transfer(l);
-  smooth(l, opt_.pre_smooth, true);
+  smooth(l, opt_.pre_smooth, true, x_zero);
   L.comm.exchange(L.g, L.x);
   if (opt_.operator_dependent && opt_.transpose_restriction) {
     mg::residual_over_den(L.g, L.A, L.x, L.b, L.den, L.r);
@@ -115,27 +129,26 @@ void PoissonSolver::cycle(int l, CycleType type) {
   } else {
     mg::restrict_residual(t, L.A, L.x, L.b, C.b);
   }
-  mg::set_zero(C.g, C.x);
+  // the coarse correction starts from 0 (cycle(.., true) instead of set_zero)
   if (type == CycleType::V) {
-    cycle(l + 1, CycleType::V);
+    cycle(l + 1, CycleType::V, true);
   } else if (type == CycleType::W) {
-    cycle(l + 1, CycleType::W);
-    cycle(l + 1, CycleType::W);
+    cycle(l + 1, CycleType::W, true);
+    cycle(l + 1, CycleType::W, false);
   } else {
-    cycle(l + 1, CycleType::F);
-    cycle(l + 1, CycleType::V);
+    cycle(l + 1, CycleType::F, true);
+    cycle(l + 1, CycleType::V, false);
   }
   C.comm.exchange(C.g, C.x);
   mg::prolong_add(t, C.x, C.mask, L.x, L.mask, opt_.operator_dependent ? L.wfar : nullptr);
-  smooth(l, opt_.post_smooth, false);
+  smooth(l, opt_.post_smooth, false, false);
 }
 
 void PoissonSolver::precondition(const ScalarField& r, const ScalarField& z) {
   MgLevel& L = levels_[0];
   L.b = r;
   L.x = z;
-  mg::set_zero(L.g, z);
-  cycle(0, opt_.cycle);
+  cycle(0, opt_.cycle, true);  // z = 0 folded into the first half-sweep
 }
 
 // Flexible MG-CG on the finest level; x holds the guess, r = b - A x on entry.

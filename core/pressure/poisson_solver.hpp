@@ -139,8 +139,8 @@ class PoissonSolver {
   void restrict_to_coarse_levels();
   void restrict_level(int l);
   mg::Transfer transfer(int l) const;
-  void cycle(int l, CycleType type);
-  void smooth(int l, int sweeps, bool forward);
+  void cycle(int l, CycleType type, bool x_zero);
+  void smooth(int l, int sweeps, bool forward, bool x_zero);
   void coarse_solve(int l);
   Real masked_mean(int l, const ScalarField& v) const;
   int solve_cg(const ScalarField& x, const ScalarField& r, Real bnorm);

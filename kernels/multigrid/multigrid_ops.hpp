@@ -35,6 +35,10 @@ struct Transfer {
 };
 
 void smooth_red_black(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour);
+// set_zero(x) followed by smooth_red_black(colour), the same bits in one
+// pass that does not read x (the first half-sweep of a cycle from zero).
+void smooth_red_black_zero(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b,
+                           int colour);
 
 void restrict_cells(const Transfer& t, const ScalarField& fine, const ScalarField& coarse);
 // coarse = restrict_cells of b - A x, without storing the fine residual (the

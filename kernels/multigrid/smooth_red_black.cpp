@@ -34,7 +34,38 @@ void smooth_colour(const Grid& g, const PoissonCoef& A, const ScalarField& x, co
   });
 }
 
+// The first colour of a sweep from x = 0: the neighbours of a cell of that
+// colour are all of the other colour, hence 0, so x = (b + 0) / d there and
+// 0 elsewhere; b + 0 keeps the bits of the general kernel (b + r with r = +0
+// exactly, also for b = -0). One pass that writes every cell: it replaces
+// set_zero + the first colour's launch, x is not read, and its ghost layer
+// is not needed (the next colour exchanges first).
+template <int DIM>
+void smooth_zero(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour) {
+  const int i0 = g.cells().lo[0];
+  const int q0 = g.global_index(0, i0) + colour - (g.ng[1] - g.offset[1]) - (g.ng[2] - g.offset[2]);
+  const ScalarField cx = A.c[0], cy = A.c[1], cz = A.c[2];
+  par_for("mg::smooth_red_black_zero", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) {
+    // smooth_colour updates i = i0 + 2 ii + ((p0 + j + k) & 1): this cell iff the parities agree
+    if (((i - i0 + q0 + j + k) & 1) != 0) {
+      x(i, j, k) = 0;
+      return;
+    }
+    Real d = cx(i, j, k) + cx(i + 1, j, k) + cy(i, j, k) + cy(i, j + 1, k);
+    if (DIM == 3) d += cz(i, j, k) + cz(i, j, k + 1);
+    x(i, j, k) = d > 0 ? (b(i, j, k) + Real(0)) / d : Real(0);
+  });
+}
+
 }  // namespace
+
+void smooth_red_black_zero(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b,
+                           int colour) {
+  if (A.dim == 3)
+    smooth_zero<3>(g, A, x, b, colour);
+  else
+    smooth_zero<2>(g, A, x, b, colour);
+}
 
 void smooth_red_black(const Grid& g, const PoissonCoef& A, const ScalarField& x, const ScalarField& b, int colour) {
   if (A.dim == 3)
