@@ -126,6 +126,14 @@ void PoissonSolver::cycle(int l, CycleType type, bool x_zero) {
     mg::residual_over_den(L.g, L.A, L.x, L.b, L.den, L.r);
     L.comm.exchange(L.g, L.r);
     mg::restrict_od_gather(t, L.r, C.mask, L.wfar, C.b);
+  } else if (L.g.dim == 3) {
+    // 3D: residual, then the mean of the children, two streaming passes.
+    // The fused restrict_residual reads ~30 fine rows at once per coarse row
+    // (8 children, 7-point stencil, 5 fields) and ran latency-bound, at a
+    // third of the rate of the two passes (drum_perf --filter residual); the
+    // same bits (restrict_residual sums exactly these r).
+    poisson::compute_residual(L.g, L.A, L.x, L.b, L.r);
+    mg::restrict_cells(t, L.r, C.b);
   } else {
     mg::restrict_residual(t, L.A, L.x, L.b, C.b);
   }
