@@ -212,7 +212,10 @@ void ViscousSolver::set_dt(Real dt) {
       }
     if (grow)
       for (int e = (L.g.dim == 3 ? 0 : 2); e < 3; ++e)
-        for (int c = 0; c < edge_colours(L.g.dim); ++c) L.edge_count[e][c] = list_edges(L.g, L.stiff, e, c, L.edge_list[e][c]);
+        for (int c = 0; c < edge_colours(L.g.dim); ++c) {
+          L.edge_count[e][c] = list_edges(L.g, L.stiff, e, c, L.edge_list[e][c]);
+          factor_edges(L.g, L.st, e, L.edge_list[e][c], L.edge_count[e][c], L.edge_lu[e][c], L.edge_piv[e][c]);
+        }
   }
 }
 
@@ -256,7 +259,8 @@ void ViscousSolver::corner_pass(int l, bool forward) {
   for (int n = 0; n < ne * nc; ++n) {
     const int m = forward ? n : ne * nc - 1 - n;
     const int e = e0 + m / nc, c = m % nc, a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
-    smooth_edges(L.g, L.c, L.st, L.x, L.b, e, L.edge_list[e][c], L.edge_count[e][c]);
+    smooth_edges(L.g, L.c, L.st, L.x, L.b, e, L.edge_list[e][c], L.edge_count[e][c], L.edge_lu[e][c],
+                 L.edge_piv[e][c]);
     dec_.exchange(L.x[a], L.g, a);  // the block writes families a and b only
     dec_.exchange(L.x[b], L.g, b);
   }

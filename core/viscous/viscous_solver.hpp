@@ -149,6 +149,8 @@ class ViscousSolver {
     int stiff_count[3][2] = {{0, 0}, {0, 0}, {0, 0}};
     View1<int> edge_list[3][18];  // corner_sweeps: the edges per orientation and colour
     int edge_count[3][18] = {};
+    View1<Real> edge_lu[3][18];  // their 4 x 4 blocks factored in set_dt (factor_edges)
+    View1<int> edge_piv[3][18];
   };
   const Decomposition& dec_;
   ViscousDomain dom_;

@@ -42,67 +42,129 @@ void edge_box(const Grid& g, int e, int lo[3], int n[3]) {
   }
 }
 
-// Solves the 4 x 4 system M d = r in place (partial pivoting); d in r.
-KOKKOS_INLINE_FUNCTION void solve4(Real M[4][4], Real r[4]) {
+// The 4 x 4 system of a block is fixed within a solve (the rows change only
+// in set_dt), so it is eliminated once (factor_k) and every pass replays the
+// right-hand side's row operations (replay4): the same operations in the
+// same order as one elimination of M and r together, hence the same bits.
+
+// Eliminates M in place (partial pivoting) as the joint elimination of M and
+// r did: afterwards M[c][q] (q >= c) holds the reduced rows, M[q][c] (q > c)
+// the multiplier of row q at column c (0 where the pivot was 0), and piv
+// column c's pivot row in bits 2c, 2c + 1. Only columns >= c are swapped,
+// so each multiplier stays where it was formed (the replay uses the rows
+// in that order).
+KOKKOS_INLINE_FUNCTION int factor4(Real M[4][4]) {
+  int piv = 0;
   for (int c = 0; c < 4; ++c) {
     int p = c;
     for (int q = c + 1; q < 4; ++q)
       if (kmath::fabs(M[q][c]) > kmath::fabs(M[p][c])) p = q;
-    if (p != c) {
-      for (int q = 0; q < 4; ++q) { const Real t = M[c][q]; M[c][q] = M[p][q]; M[p][q] = t; }
-      const Real t = r[c]; r[c] = r[p]; r[p] = t;
+    piv |= p << (2 * c);
+    if (p != c)
+      for (int q = c; q < 4; ++q) { const Real t = M[c][q]; M[c][q] = M[p][q]; M[p][q] = t; }
+    if (M[c][c] == Real(0)) {
+      for (int q = c + 1; q < 4; ++q) M[q][c] = 0;
+      continue;
     }
-    if (M[c][c] == Real(0)) { r[c] = 0; continue; }
     for (int q = c + 1; q < 4; ++q) {
       const Real m = M[q][c] / M[c][c];
-      for (int s = c; s < 4; ++s) M[q][s] -= m * M[c][s];
-      r[q] -= m * r[c];
+      for (int s = c + 1; s < 4; ++s) M[q][s] -= m * M[c][s];
+      M[q][c] = m;
     }
+  }
+  return piv;
+}
+
+// Solves with the factors of factor4; d in r. F(q, s) reads entry (q, s).
+template <class F>
+KOKKOS_INLINE_FUNCTION void replay4(const F& M, int piv, Real r[4]) {
+  for (int c = 0; c < 4; ++c) {
+    const int p = (piv >> (2 * c)) & 3;
+    if (p != c) { const Real t = r[c]; r[c] = r[p]; r[p] = t; }
+    if (M(c, c) == Real(0)) { r[c] = 0; continue; }
+    for (int q = c + 1; q < 4; ++q) r[q] -= M(q, c) * r[c];
   }
   for (int c = 3; c >= 0; --c) {
     Real v = r[c];
-    for (int q = c + 1; q < 4; ++q) v -= M[c][q] * r[q];
-    r[c] = M[c][c] != Real(0) ? v / M[c][c] : Real(0);
+    for (int q = c + 1; q < 4; ++q) v -= M(c, q) * r[q];
+    r[c] = M(c, c) != Real(0) ? v / M(c, c) : Real(0);
   }
 }
 
-// One block update per listed edge of orientation E. Members: 0 a(q - e_b),
-// 1 a(q), 2 b(q - e_a), 3 b(q); slots of viscous_stencil.hpp (row of a: the
-// b faces at p, p - e_a, p + e_b, p + e_b - e_a from base_ab; row of b: the
-// a faces at p, p - e_b, p + e_a, p + e_a - e_b from base_ba).
+// Orientation E's axes and slots. Members: 0 a(q - e_b), 1 a(q), 2 b(q - e_a),
+// 3 b(q); slots of viscous_stencil.hpp (row of a: the b faces at p, p - e_a,
+// p + e_b, p + e_b - e_a from base_ab; row of b: the a faces at p, p - e_b,
+// p + e_a, p + e_a - e_b from base_ba).
 template <int D, int E>
-void smooth_edges_k(const ViscousCoef& c, const ViscousStencil& st, const FaceField& x, const FaceField& b,
-                    const View1<int>& list, int count) {
-  constexpr int A = E == 0 ? 1 : 0, B = E == 2 ? 1 : 2;
-  constexpr int ai = A == 0, aj = A == 1, ak = A == 2, bi = B == 0, bj = B == 1, bk = B == 2;
-  constexpr int sab = 2 * D + 1 + 4 * (B - 1), sba = 2 * D + 1 + 4 * A;
-  const FaceAccess xa = face_access(x);
-  const FlatRows<D, A> ra(st.s[A], xa);  // the rows as the point sweeps read them (viscous_stencil.hpp)
-  const FlatRows<D, B> rb(st.s[B], xa);
-  const View4<Real> sa = st.s[A], sb = st.s[B];
-  const ScalarField xa_ = x[A], xb_ = x[B], ba = b[A], bb = b[B];
-  const IntField aa = c.act[A], ab = c.act[B];
+struct EdgeAxes {
+  static constexpr int A = E == 0 ? 1 : 0, B = E == 2 ? 1 : 2;
+  static constexpr int ai = A == 0, aj = A == 1, ak = A == 2, bi = B == 0, bj = B == 1, bk = B == 2;
+  static constexpr int sab = 2 * D + 1 + 4 * (B - 1), sba = 2 * D + 1 + 4 * A;
+};
+
+KOKKOS_INLINE_FUNCTION void unpack_edge(int d, int code, int& i, int& j, int& k) {
+  const int sh = edge_bits(d), mask = (1 << sh) - 1;
+  i = code & mask;
+  j = (code >> sh) & mask;
+  k = code >> (2 * sh);
+}
+
+Range3 list_range(int count) {
   Range3 r;
   r.lo[0] = r.lo[1] = r.lo[2] = 0;
   r.hi[0] = count;
   r.hi[1] = r.hi[2] = 1;
-  par_for("viscous::smooth_edges", r, KOKKOS_LAMBDA(const int n, const int, const int) {
-    constexpr int sh = edge_bits(D), mask = (1 << sh) - 1;
-    const int i = list(n) & mask, j = (list(n) >> sh) & mask, k = list(n) >> (2 * sh);
-    const int i0 = i - bi, j0 = j - bj, k0 = k - bk;  // q - e_b
-    const int i2 = i - ai, j2 = j - aj, k2 = k - ak;  // q - e_a
-    Real res[4] = {ba(i0, j0, k0) - ra.row(ra.index(A, i0, j0, k0), i0, j0, k0),
-                   ba(i, j, k) - ra.row(ra.index(A, i, j, k), i, j, k),
-                   bb(i2, j2, k2) - rb.row(rb.index(B, i2, j2, k2), i2, j2, k2),
-                   bb(i, j, k) - rb.row(rb.index(B, i, j, k), i, j, k)};
+  return r;
+}
+
+// The blocks of the first count edges of list, factored: entry (q, s) of
+// edge n at lu(n + count (4 q + s)) (consecutive edges adjacent per entry).
+template <int D, int E>
+void factor_edges_k(const ViscousStencil& st, const View1<int>& list, int count, const View1<Real>& lu,
+                    const View1<int>& piv) {
+  using X = EdgeAxes<D, E>;
+  const View4<Real> sa = st.s[X::A], sb = st.s[X::B];
+  par_for("viscous::factor_edges", list_range(count), KOKKOS_LAMBDA(const int n, const int, const int) {
+    constexpr int A = X::A, B = X::B, sab = X::sab, sba = X::sba;
+    int i, j, k;
+    unpack_edge(D, list(n), i, j, k);
+    const int i0 = i - X::bi, j0 = j - X::bj, k0 = k - X::bk;  // q - e_b
+    const int i2 = i - X::ai, j2 = j - X::aj, k2 = k - X::ak;  // q - e_a
     Real M[4][4] = {
         {sa(i0, j0, k0, 0), sa(i0, j0, k0, 2 + 2 * B), sa(i0, j0, k0, sab + 3), sa(i0, j0, k0, sab + 2)},
         {sa(i, j, k, 1 + 2 * B), sa(i, j, k, 0), sa(i, j, k, sab + 1), sa(i, j, k, sab)},
         {sb(i2, j2, k2, sba + 3), sb(i2, j2, k2, sba + 2), sb(i2, j2, k2, 0), sb(i2, j2, k2, 2 + 2 * A)},
         {sb(i, j, k, sba + 1), sb(i, j, k, sba), sb(i, j, k, 1 + 2 * A), sb(i, j, k, 0)}};
+    piv(n) = factor4(M);
+    for (int q = 0; q < 4; ++q)
+      for (int s = 0; s < 4; ++s) lu(n + count * (4 * q + s)) = M[q][s];
+  });
+}
+
+// One block update per listed edge of orientation E, with the factors of
+// factor_edges_k.
+template <int D, int E>
+void smooth_edges_k(const ViscousCoef& c, const ViscousStencil& st, const FaceField& x, const FaceField& b,
+                    const View1<int>& list, int count, const View1<Real>& lu, const View1<int>& piv) {
+  using X = EdgeAxes<D, E>;
+  constexpr int A = X::A, B = X::B;
+  const FaceAccess xa = face_access(x);
+  const FlatRows<D, A> ra(st.s[A], xa);  // the rows as the point sweeps read them (viscous_stencil.hpp)
+  const FlatRows<D, B> rb(st.s[B], xa);
+  const ScalarField xa_ = x[A], xb_ = x[B], ba = b[A], bb = b[B];
+  const IntField aa = c.act[A], ab = c.act[B];
+  par_for("viscous::smooth_edges", list_range(count), KOKKOS_LAMBDA(const int n, const int, const int) {
+    int i, j, k;
+    unpack_edge(D, list(n), i, j, k);
+    const int i0 = i - X::bi, j0 = j - X::bj, k0 = k - X::bk;  // q - e_b
+    const int i2 = i - X::ai, j2 = j - X::aj, k2 = k - X::ak;  // q - e_a
+    Real res[4] = {ba(i0, j0, k0) - ra.row(ra.index(A, i0, j0, k0), i0, j0, k0),
+                   ba(i, j, k) - ra.row(ra.index(A, i, j, k), i, j, k),
+                   bb(i2, j2, k2) - rb.row(rb.index(B, i2, j2, k2), i2, j2, k2),
+                   bb(i, j, k) - rb.row(rb.index(B, i, j, k), i, j, k)};
     const bool act[4] = {aa(i0, j0, k0) != 0, aa(i, j, k) != 0, ab(i2, j2, k2) != 0, ab(i, j, k) != 0};
     for (int q = 0; q < 4; ++q) if (!act[q]) res[q] = 0;
-    solve4(M, res);
+    replay4([&](int q, int s) { return lu(n + count * (4 * q + s)); }, piv(n), res);
     if (act[0]) xa_(i0, j0, k0) += res[0];
     if (act[1]) xa_(i, j, k) += res[1];
     if (act[2]) xb_(i2, j2, k2) += res[2];
@@ -153,14 +215,37 @@ int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<in
   }));
 }
 
+void factor_edges(const Grid& g, const ViscousStencil& st, int e, const View1<int>& list, int count,
+                  View1<Real>& lu, View1<int>& piv) {
+  if (count <= 0) return;
+  if (long(lu.extent(0)) < 16L * count) lu = View1<Real>("viscous::edge_lu", 16L * count);
+  if (long(piv.extent(0)) < count) piv = View1<int>("viscous::edge_piv", count);
+  if (g.dim == 2 && e == 2) factor_edges_k<2, 2>(st, list, count, lu, piv);
+  else if (g.dim == 3 && e == 0) factor_edges_k<3, 0>(st, list, count, lu, piv);
+  else if (g.dim == 3 && e == 1) factor_edges_k<3, 1>(st, list, count, lu, piv);
+  else if (g.dim == 3 && e == 2) factor_edges_k<3, 2>(st, list, count, lu, piv);
+  else throw std::invalid_argument("viscous: edge orientation out of range");
+}
+
+void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
+                  const FaceField& b, int e, const View1<int>& list, int count, const View1<Real>& lu,
+                  const View1<int>& piv) {
+  if (count <= 0) return;
+  if (long(lu.extent(0)) < 16L * count || long(piv.extent(0)) < count)
+    throw std::invalid_argument("viscous: edge factors shorter than the list");
+  if (g.dim == 2 && e == 2) smooth_edges_k<2, 2>(c, st, x, b, list, count, lu, piv);
+  else if (g.dim == 3 && e == 0) smooth_edges_k<3, 0>(c, st, x, b, list, count, lu, piv);
+  else if (g.dim == 3 && e == 1) smooth_edges_k<3, 1>(c, st, x, b, list, count, lu, piv);
+  else if (g.dim == 3 && e == 2) smooth_edges_k<3, 2>(c, st, x, b, list, count, lu, piv);
+  else throw std::invalid_argument("viscous: edge orientation out of range");
+}
+
 void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                   const FaceField& b, int e, const View1<int>& list, int count) {
-  if (count <= 0) return;
-  if (g.dim == 2 && e == 2) smooth_edges_k<2, 2>(c, st, x, b, list, count);
-  else if (g.dim == 3 && e == 0) smooth_edges_k<3, 0>(c, st, x, b, list, count);
-  else if (g.dim == 3 && e == 1) smooth_edges_k<3, 1>(c, st, x, b, list, count);
-  else if (g.dim == 3 && e == 2) smooth_edges_k<3, 2>(c, st, x, b, list, count);
-  else throw std::invalid_argument("viscous: edge orientation out of range");
+  View1<Real> lu("viscous::edge_lu", 0);
+  View1<int> piv("viscous::edge_piv", 0);
+  factor_edges(g, st, e, list, count, lu, piv);
+  smooth_edges(g, c, st, x, b, e, list, count, lu, piv);
 }
 
 }  // namespace drum::viscous

@@ -101,6 +101,16 @@ int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<lon
 // ghost layer (grow = 1 above).
 int edge_colours(int dim);
 int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<int>& list);
+// The blocks' 4 x 4 systems are fixed between set_dt calls: factor_edges
+// eliminates them once (lu: 16 count entries, piv: count pivot codes, both
+// reallocated when shorter) and the pass with lu, piv replays only the
+// residual's row operations, the same bits as eliminating both on every
+// pass (which the pass without them still does, for one-off callers).
+void factor_edges(const Grid& g, const ViscousStencil& st, int e, const View1<int>& list, int count,
+                  View1<Real>& lu, View1<int>& piv);
+void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
+                  const FaceField& b, int e, const View1<int>& list, int count, const View1<Real>& lu,
+                  const View1<int>& piv);
 void smooth_edges(const Grid& g, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                   const FaceField& b, int e, const View1<int>& list, int count);
 // One Gauss-Seidel update of the first `count` faces of list (one colour).
