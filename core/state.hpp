@@ -18,7 +18,6 @@ struct State {
   FaceField u;
   Real t = 0;
   long step = 0;
-  Real dt = 0;  // the last step's dt (0 before the first): the growth cap's reference
 
   bool bidisperse() const { return c.size() > 0; }
 };

@@ -181,8 +181,7 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, con
     }
     const Int3 n = g.n_global;
     bool ok = h5::write_attr(f, "format", std::string(kFormat)) && h5::write_attr(f, "format_version", kFormatVersion);
-    ok = h5::write_attr(f, "time", double(s.t)) && h5::write_attr(f, "step", std::vector<long long>{s.step}) &&
-         h5::write_attr(f, "dt", double(s.dt)) && ok;
+    ok = h5::write_attr(f, "time", double(s.t)) && h5::write_attr(f, "step", std::vector<long long>{s.step}) && ok;
     ok = h5::write_attr(f, "dim", std::vector<long long>{g.dim}) && ok;
     ok = h5::write_attr(f, "n_global", std::vector<long long>{n[0], n[1], n[2]}) && ok;
     ok = h5::write_attr(f, "h", double(g.h)) && h5::write_attr(f, "ranks", std::vector<long long>{size}) && ok;
@@ -314,10 +313,6 @@ CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Gri
                h5::read_attr(f, "ranks", ranks) && ranks.size() == 1,
            "cannot read checkpoint " + path + ": time/step attributes missing (corrupt file?)");
   info.metadata = read_metadata(f);
-  // The last dt (the growth cap's reference); checkpoints from before it
-  // was stored restart without the cap on their first step.
-  double dt_last = 0;
-  if (H5Aexists(f, "dt") > 0) st.check(h5::read_attr(f, "dt", dt_last), "cannot read checkpoint " + path + ": dt attribute");
   st.raise(comm);
   for (size_t m = 0; m < items.size(); ++m) {
     View1<Real> buf("io::checkpoint_buf", bufs[m].extent(0));
@@ -328,7 +323,6 @@ CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Gri
   info.ranks_written = int(ranks[0]);
   s.t = info.t;
   s.step = info.step;
-  s.dt = dt_last;
   Kokkos::fence();
   return info;
 }

@@ -70,7 +70,6 @@ struct Scene {
     Real revs = 0;  // drum revolutions
     Real co = 0.8;
     Real dt_max = 0.01;  // [s]
-    Real dt_growth = 1.2;  // a step's dt is at most this times the last one's
   } time;
 
   struct Solver {

@@ -63,7 +63,6 @@ void visit_scene_keys(S& s, F&& f) {
   f("time", "revs", s.time.revs, opt, "drum revolutions to simulate (or give end)");
   f("time", "co", s.time.co, opt, "Courant number");
   f("time", "dt_max", s.time.dt_max, opt, "largest time step [s]");
-  f("time", "dt_growth", s.time.dt_growth, opt, "largest ratio of a step's dt to the last one's (>= 1)");
   f("solver", "poisson_tol", s.solver.poisson_tol, opt, "relative residual of the pressure solve");
   f("solver", "viscous_tol", s.solver.viscous_tol, opt, "relative residual of the viscous solve");
   f("solver", "picard", s.solver.picard, opt, "extra Picard passes per step");

@@ -133,7 +133,6 @@ void check_numerics(const Scene& s) {
   }
   if (!(t.co > 0 && t.co <= 1)) fail("time.co", t.co, "must be in (0, 1]");
   require_positive("time.dt_max", t.dt_max);
-  if (!(t.dt_growth >= 1 && t.dt_growth <= 1e6)) fail("time.dt_growth", t.dt_growth, "must be in [1, 1e6]");
   require_open("solver.poisson_tol", s.solver.poisson_tol, 0, 1);
   require_open("solver.viscous_tol", s.solver.viscous_tol, 0, 1);
   if (!(s.solver.emptied_blend_alpha > 0 && s.solver.emptied_blend_alpha <= 1))

@@ -32,7 +32,6 @@ StepperOptions stepper_options(const Scene& scene) {
   StepperOptions o;
   o.co = scene.time.co;
   o.dt_max = scene.time.dt_max;
-  o.dt_growth = scene.time.dt_growth;
   o.poisson_tol = scene.solver.poisson_tol;
   o.viscous_tol = scene.solver.viscous_tol;
   o.start_rotating = scene.init.motion == "solid-body";
@@ -283,11 +282,6 @@ Real Stepper::time_step() const {
   Real dt = opt_.dt_max;
   if (umax > 0) dt = std::min(dt, opt_.co * h / umax);
   if (omega_ != 0) dt = std::min(dt, opt_.co * h / (std::fabs(omega_) * s_.shape.radius));
-  // After a velocity spike the Courant dt collapses; letting it jump back
-  // tenfold in one step, before the air has calmed, is what turned such
-  // spikes into blow-ups (santos 8.91 rad/s at 48 cells, docs/stepper.md).
-  // interFoam caps the growth at 1.2 per step as well.
-  if (s_.state.dt > 0) dt = std::min(dt, opt_.dt_growth * s_.state.dt);
   return dt;
 }
 
@@ -448,7 +442,6 @@ StepStats Stepper::step() {
   out.nonfinite = long(s_.dec->sum(Real(momentum::count_nonfinite(g, st.u, st.p))));
   st.t += out.dt;
   st.step += 1;
-  st.dt = out.dt;
   return out;
 }
 

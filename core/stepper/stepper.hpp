@@ -57,7 +57,6 @@ struct StepStats {
 
 struct StepperOptions {
   Real co = 0.8, dt_max = 0.01;
-  Real dt_growth = 1.2;  // dt <= dt_growth * the last step's (time.dt_growth)
   Real gravity = 9.81;
   Real poisson_tol = 1e-8, viscous_tol = 1e-8;
   int poisson_max_iterations = 200, viscous_max_cycles = 100;

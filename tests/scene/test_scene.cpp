@@ -158,7 +158,6 @@ TEST_CASE("every bad value is an InputError naming its key", "[scene][unit]") {
       {"grid.dim", "4", "2 or 3"},              {"grid.cells", "2", ">= 8"},
       {"time.co", "0", "(0, 1]"},               {"time.co", "1.5", "(0, 1]"},
       {"time.dt_max", "0", "> 0"},              {"time.revs", "-1", "> 0"},
-      {"time.dt_growth", "0.9", "[1, 1e6]"},   {"time.dt_growth", "2e6", "[1, 1e6]"},
       {"time.revs", "0", "> 0"},                {"solver.poisson_tol", "-1e-8", "(0, 1)"},
       {"solver.viscous_tol", "1", "(0, 1)"},    {"solver.picard", "-1", "[0, 100]"},
       {"solver.picard", "101", "[0, 100]"},      {"solver.viscous_sweeps", "0", "[1, 100]"},

@@ -140,28 +140,6 @@ TEST_CASE("stepper: short santos 2D run rolls the bed", "[stepper][verification]
   CHECK(vres <= 1e-8);
 }
 
-// time.dt_growth: a step's dt is at most dt_growth times the last one's,
-// and the cap is the only thing that changes: with it lifted the same state
-// takes the Courant dt.
-TEST_CASE("stepper: the time step grows by at most time.dt_growth per step", "[stepper][unit]") {
-  for (const Real growth : {1.2, 1e6}) {
-    Scene scene = santos_2d(32, 1.45, 0.314);
-    scene.time.dt_growth = growth;
-    DrumSetup s = make_drum_setup(scene, MPI_COMM_WORLD);
-    Stepper st(s, scene);
-    const StepStats first = st.step();
-    CHECK(first.dt == scene.time.dt_max);  // no last step yet: the Courant / dt_max choice
-    CHECK(s.state.dt == first.dt);
-    s.state.dt = 1e-4;  // as after a velocity spike
-    const StepStats next = st.step();
-    CAPTURE(growth, next.dt);
-    if (growth == 1.2)
-      CHECK(next.dt == Real(1.2) * Real(1e-4));
-    else
-      CHECK(next.dt > 10 * 1e-4);
-  }
-}
-
 // solver.picard: each pass recomputes eta from the latest w* and solves
 // again; the passes contract, slowly: in the first step from rest (eta from
 // eta_max to mu p/|gd|) the last pass changes w* by 0.42 (relative, max
@@ -198,7 +176,6 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(d.poisson_max_iterations == so.poisson_max_iterations);
   CHECK(d.emptied_pressure == so.emptied_pressure);
   CHECK(d.emptied_blend_alpha == so.emptied_blend_alpha);
-  CHECK(d.dt_growth == so.dt_growth);
   CHECK(so.emptied_blend_alpha == momentum::EmptiedInputs{}.blend_alpha);
   CHECK(d.vof_open_polygon == so.vof_open_polygon);
   CHECK(d.viscous_max_cycles == so.viscous_max_cycles);
