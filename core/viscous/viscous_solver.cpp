@@ -211,11 +211,13 @@ void ViscousSolver::set_dt(Real dt) {
           for (int c = 0; c < 2; ++c) L.stiff_count[f][c] = list_faces(L.g, f, c, L.stiff[f], L.stiff_list[f][c]);
       }
     if (grow)
-      for (int e = (L.g.dim == 3 ? 0 : 2); e < 3; ++e)
+      for (int e = (L.g.dim == 3 ? 0 : 2); e < 3; ++e) {
+        const int n_all = list_edges(L.g, L.stiff, e, -1, edge_all_);  // one scan of the box, then per colour
         for (int c = 0; c < edge_colours(L.g.dim); ++c) {
-          L.edge_count[e][c] = list_edges(L.g, L.stiff, e, c, L.edge_list[e][c]);
+          L.edge_count[e][c] = pick_edges(L.g, e, c, edge_all_, n_all, L.edge_list[e][c]);
           factor_edges(L.g, L.st, e, L.edge_list[e][c], L.edge_count[e][c], L.edge_lu[e][c], L.edge_piv[e][c]);
         }
+      }
   }
 }
 

@@ -157,6 +157,7 @@ class ViscousSolver {
   ViscousOptions opt_;
   std::vector<Level> lv_;
   FaceField urig_, xk_, bk_, rk_, w_;
+  View1<int> edge_all_{"viscous::edge_all", 0};  // set_dt: the edges of all colours of one orientation
   FaceField incr_;  // the last solve's increment (ViscousOptions::guess)
   Real dt_prev_ = 0;
   Real last_guess_scale_ = 1;

@@ -199,7 +199,7 @@ int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<in
     j = lo1 + int((l / n0) % n1);
     k = lo2 + int(l / (long(n0) * n1));
     const int q[3] = {i, j, k};
-    if ((q[ea] + oa) % 3 + 3 * ((q[eb] + ob) % 3) + 9 * ((q[ee] + oe) % ne) != colour) return false;
+    if (colour >= 0 && (q[ea] + oa) % 3 + 3 * ((q[eb] + ob) % 3) + 9 * ((q[ee] + oe) % ne) != colour) return false;
     return sa(i - bi, j - bj, k - bk) || sa(i, j, k) || sb(i - ai, j - aj, k - ak) || sb(i, j, k);
   };
   const long count = par_scan("viscous::count_edges", total, KOKKOS_LAMBDA(const long l, long& pos, const bool) {
@@ -211,6 +211,27 @@ int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<in
     int i, j, k;
     if (!hit(l, i, j, k)) return;
     if (final) list(pos) = i + (j << sh) + (k << (2 * sh));
+    ++pos;
+  }));
+}
+
+int pick_edges(const Grid& g, int e, int colour, const View1<int>& all, int n_all, View1<int>& list) {
+  if (e < 0 || e > 2 || (g.dim == 2 && e != 2)) throw std::invalid_argument("viscous: edge orientation out of range");
+  const int a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
+  const int oa = g.offset[a] - g.ng[a], ob = g.offset[b] - g.ng[b], oe = e < g.dim ? g.offset[e] - g.ng[e] : 0;
+  const int ea = a, eb = b, ee = e, ne = g.dim == 3 ? 2 : 1, d = g.dim;
+  auto hit = [=] KOKKOS_FUNCTION(long l) {
+    int q[3];
+    unpack_edge(d, all(l), q[0], q[1], q[2]);
+    return (q[ea] + oa) % 3 + 3 * ((q[eb] + ob) % 3) + 9 * ((q[ee] + oe) % ne) == colour;
+  };
+  const long count = par_scan("viscous::count_edges", n_all, KOKKOS_LAMBDA(const long l, long& pos, const bool) {
+    if (hit(l)) ++pos;
+  });
+  if (long(list.extent(0)) < count) list = View1<int>(list.label(), count);
+  return int(par_scan("viscous::pick_edges", n_all, KOKKOS_LAMBDA(const long l, long& pos, const bool final) {
+    if (!hit(l)) return;
+    if (final) list(pos) = all(l);
     ++pos;
   }));
 }

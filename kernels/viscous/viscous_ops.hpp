@@ -101,6 +101,10 @@ int list_faces(const Grid& g, int f, int colour, const IntField& mask, View1<lon
 // ghost layer (grow = 1 above).
 int edge_colours(int dim);
 int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<int>& list);
+// Colour -1 above lists the edges of all colours (one scan of the box); this
+// takes one colour's out of such a list, in its order (the same list as
+// list_edges of that colour).
+int pick_edges(const Grid& g, int e, int colour, const View1<int>& all, int n_all, View1<int>& list);
 // The blocks' 4 x 4 systems are fixed between set_dt calls: factor_edges
 // eliminates them once (lu: 16 count entries, piv: count pivot codes, both
 // reallocated when shorter) and the pass with lu, piv replays only the
