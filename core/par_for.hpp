@@ -42,10 +42,17 @@ void par_for(const std::string& label, const Range3& r, const F& f) {
   if constexpr (kHostRows) {
     const Rows rows{r.lo[1], r.lo[2], r.extent(1)};
     const int i0 = r.lo[0], i1 = r.hi[0];
-    Kokkos::parallel_for(label, row_policy(r), [=](const long l) {
-      const int j = rows.j(l), k = rows.k(l);
-      for (int i = i0; i < i1; ++i) f(i, j, k);
-    });
+    if (r.extent(1) * r.extent(2) == 1) {
+      // A single row (a list of faces, a line): its points are the work
+      // items, so that OpenMP threads share it.
+      Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(i0, i1),
+                           [=](const int i) { f(i, rows.j0, rows.k0); });
+    } else {
+      Kokkos::parallel_for(label, row_policy(r), [=](const long l) {
+        const int j = rows.j(l), k = rows.k(l);
+        for (int i = i0; i < i1; ++i) f(i, j, k);
+      });
+    }
   } else if (r.extent(2) == 1) {
     const int k0 = r.lo[2];
     Kokkos::parallel_for(
@@ -70,13 +77,19 @@ void par_reduce(const std::string& label, const Range3& r, const F& f, const Red
   if constexpr (kHostRows) {
     const Rows rows{r.lo[1], r.lo[2], r.extent(1)};
     const int i0 = r.lo[0], i1 = r.hi[0];
-    Kokkos::parallel_reduce(
-        label, row_policy(r),
-        [=](const long l, typename Reducer::value_type& acc) {
-          const int j = rows.j(l), k = rows.k(l);
-          for (int i = i0; i < i1; ++i) f(i, j, k, acc);
-        },
-        reducer);
+    if (r.extent(1) * r.extent(2) == 1) {
+      Kokkos::parallel_reduce(
+          label, Kokkos::RangePolicy<ExecSpace>(i0, i1),
+          [=](const int i, typename Reducer::value_type& acc) { f(i, rows.j0, rows.k0, acc); }, reducer);
+    } else {
+      Kokkos::parallel_reduce(
+          label, row_policy(r),
+          [=](const long l, typename Reducer::value_type& acc) {
+            const int j = rows.j(l), k = rows.k(l);
+            for (int i = i0; i < i1; ++i) f(i, j, k, acc);
+          },
+          reducer);
+    }
   } else if (r.extent(2) == 1) {
     const int k0 = r.lo[2];
     Kokkos::parallel_reduce(
