@@ -26,4 +26,13 @@ struct Range3 {
   }
 };
 
+// The indices 0 <= i < n as a Range3 (j = k = 0): kernels over a list of
+// faces or edges, columns or samples (par_for hands such a single row out
+// point by point).
+inline Range3 range_1d(int n) {
+  Range3 r;
+  r.hi = {{n, 1, 1}};
+  return r;
+}
+
 }  // namespace drum

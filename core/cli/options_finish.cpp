@@ -50,13 +50,10 @@ void check_restart(const std::string& dir) {
 // before it was recorded): every rank reads the small metadata itself.
 std::string recorded_scene(const std::string& dir) {
   try {
-    const io::Metadata m = io::read_checkpoint_metadata(dir + "/checkpoint.h5", MPI_COMM_SELF);
-    for (const auto& kv : m)
-      if (kv.first == "run.scene") return kv.second;
+    return io::metadata_value(io::read_checkpoint_metadata(dir + "/checkpoint.h5", MPI_COMM_SELF), "run.scene");
   } catch (const io::IoError& e) {
     throw InputError(std::string("--restart ") + dir + ": " + e.what());
   }
-  return "";
 }
 
 // --restart DIR without --scene continues the checkpoint's own scene, with

@@ -253,22 +253,11 @@ void check_header(hid_t f, const std::string& path, const Grid& g, const State& 
                                         " species concentration c, this run " + (has_c ? "has none" : "needs it"));
 }
 
-}  // namespace
 
-Metadata read_checkpoint_metadata(const std::string& path, MPI_Comm comm) {
-  h5::Status st;
-  const std::string damaged = check_seal(path, kFormat, comm);
-  st.check(damaged.empty(), "cannot read checkpoint " + path + ": " + damaged);
-  st.raise(comm);
-  h5::Quiet quiet;
-  h5::Id file = h5::open_file(path, comm);
-  st.check(file.valid(), "cannot read checkpoint " + path + ": not an HDF5 file, or truncated or corrupt");
-  st.raise(comm);
-  return read_metadata(file.get());
-}
-
-CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, State& s,
-                               const std::string& expected_scene_text) {
+// Collective: the checkpoint opened for reading after its seal is checked
+// (libhdf5 and MPI-IO never parse a damaged file); IoError on every rank
+// for an unreadable, damaged or non-HDF5 file.
+h5::Id open_checkpoint(const std::string& path, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   h5::Status st;
@@ -278,15 +267,36 @@ CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Gri
     st.check(readable, "cannot read checkpoint " + path + ": " + std::strerror(err));
   }
   st.raise(comm);
-  // The seal first: libhdf5 and MPI-IO never parse a damaged file.
   const std::string damaged = check_seal(path, kFormat, comm);
   st.check(damaged.empty(), "cannot read checkpoint " + path + ": " + damaged);
   st.raise(comm);
-  const std::string scene = h5::broadcast(expected_scene_text, comm);
   h5::Quiet quiet;
   h5::Id file = h5::open_file(path, comm);
   st.check(file.valid(), "cannot read checkpoint " + path + ": not an HDF5 file, or truncated or corrupt");
   st.raise(comm);
+  return file;
+}
+
+}  // namespace
+
+std::string metadata_value(const Metadata& m, const std::string& key) {
+  for (const auto& kv : m)
+    if (kv.first == key) return kv.second;
+  return "";
+}
+
+Metadata read_checkpoint_metadata(const std::string& path, MPI_Comm comm) {
+  const h5::Id file = open_checkpoint(path, comm);
+  h5::Quiet quiet;
+  return read_metadata(file.get());
+}
+
+CheckpointInfo read_checkpoint(const std::string& path, MPI_Comm comm, const Grid& g, State& s,
+                               const std::string& expected_scene_text) {
+  const h5::Id file = open_checkpoint(path, comm);
+  const std::string scene = h5::broadcast(expected_scene_text, comm);
+  h5::Status st;
+  h5::Quiet quiet;
   const hid_t f = file.get();
   check_header(f, path, g, s, scene, st);
   st.raise(comm);

@@ -53,6 +53,8 @@ inline void write_checkpoint(const std::string& path, const Decomposition& d, co
 // what `--restart DIR` reads to rebuild the run's scene. IoError for an
 // unreadable or damaged file.
 Metadata read_checkpoint_metadata(const std::string& path, MPI_Comm comm);
+// The value of `key` in m, or "" when absent.
+std::string metadata_value(const Metadata& m, const std::string& key);
 
 // Collective. s must be allocated for `local` (with c exactly when the
 // checkpoint has c); sets s.t and s.step. Ghost layers are left untouched.

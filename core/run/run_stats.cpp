@@ -46,14 +46,8 @@ const char* RunStats::phase_name(int i) {
   return names[i];
 }
 
-std::string metadata_value(const io::Metadata& m, const std::string& key) {
-  for (const auto& kv : m)
-    if (kv.first == key) return kv.second;
-  return "";
-}
-
 double metadata_number(const io::Metadata& m, const std::string& key, double fallback) {
-  const std::string v = metadata_value(m, key);
+  const std::string v = io::metadata_value(m, key);
   if (v.empty()) return fallback;
   if (v == "nan") return NAN;
   char* end = nullptr;

@@ -52,8 +52,6 @@ struct RunStats {
   static RunStats from_metadata(const io::Metadata& m);
 };
 
-// The value of `key` in m, or "" when absent.
-std::string metadata_value(const io::Metadata& m, const std::string& key);
 // A round-trip number from metadata; `fallback` when absent; IoError if not a number.
 double metadata_number(const io::Metadata& m, const std::string& key, double fallback);
 

@@ -8,9 +8,7 @@ namespace drum::diag {
 void sample_line(const Grid& g, const FaceField& u, const ScalarField* aperture, const ScalarField& alpha,
                  const SampleLine& line, const View2R& out) {
   const ScalarField ux = u[0], uy = u[1], ax = aperture[0], ay = aperture[1];
-  Range3 r;
-  r.hi = {{line.count, 1, 1}};
-  par_for("diagnostics::sample_line", r, KOKKOS_LAMBDA(const int m, const int, const int) {
+  par_for("diagnostics::sample_line", range_1d(line.count), KOKKOS_LAMBDA(const int m, const int, const int) {
     for (int v = 0; v < kSampleVars; ++v) out(m, v) = 0;
     const Real x = line.x0 + Real(m) * line.dx, y = line.y0 + Real(m) * line.dy;
     const int gk = line.gk0 + m * line.dk;

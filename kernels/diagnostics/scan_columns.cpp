@@ -9,9 +9,7 @@ void scan_columns(const Grid& g, const ScalarField& alpha, const ScalarField& ka
   const View1<Real> excess = col.excess;
   const View1<int> n_top = col.n_top, n_base = col.n_base, air_lo = col.air_lo, air_hi = col.air_hi;
   const View1<int> j_top = col.j_top;
-  Range3 all;
-  all.hi = {{int(excess.extent(0)), 1, 1}};
-  par_for("diagnostics::column_init", all, KOKKOS_LAMBDA(const int c, const int, const int) {
+  par_for("diagnostics::column_init", range_1d(int(excess.extent(0))), KOKKOS_LAMBDA(const int c, const int, const int) {
     excess(c) = 0;
     n_top(c) = 0;
     n_base(c) = 0;
@@ -59,9 +57,7 @@ void scan_columns(const Grid& g, const ScalarField& alpha, const ScalarField& ka
 void column_impurity(const Grid& g, const ScalarField& alpha, const ScalarField& kappa, const ColumnData& col) {
   const View1<int> j_top = col.j_top;
   const View1<Real> impurity = col.impurity;
-  Range3 all;
-  all.hi = {{int(impurity.extent(0)), 1, 1}};
-  par_for("diagnostics::impurity_init", all, KOKKOS_LAMBDA(const int c, const int, const int) { impurity(c) = 0; });
+  par_for("diagnostics::impurity_init", range_1d(int(impurity.extent(0))), KOKKOS_LAMBDA(const int c, const int, const int) { impurity(c) = 0; });
   const Range3 cells = g.cells();
   Range3 columns = cells;
   columns.lo[1] = 0;

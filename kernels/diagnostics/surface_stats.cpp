@@ -8,11 +8,9 @@ namespace drum::diag {
 SurfaceStats surface_stats(const geom::DrumMetric& m, int nx_global, const ColumnData& col, const SurfaceQuery& q) {
   const View1<Real> excess = col.excess, impurity = col.impurity;
   const View1<int> n_top = col.n_top, n_base = col.n_base;
-  Range3 r;
-  r.hi = {{nx_global, 1, 1}};
   SurfaceStats st;
   par_reduce(
-      "diagnostics::surface_stats", r,
+      "diagnostics::surface_stats", range_1d(nx_global),
       KOKKOS_LAMBDA(const int gi, const int, const int, SurfaceStats& acc) {
         const int c = gi + nx_global * q.gk;
         if (n_top(c) != 1 || n_base(c) != 0 || impurity(c) > kImpurityMax) return;

@@ -102,19 +102,24 @@ struct EdgeAxes {
   static constexpr int sab = 2 * D + 1 + 4 * (B - 1), sba = 2 * D + 1 + 4 * A;
 };
 
+// The colour of an edge of orientation e at storage (i, j, k): (ga mod 3) +
+// 3 (gb mod 3) [+ 9 (ge mod 2) in 3D], global indices, a < b the other axes.
+struct EdgeColour {
+  int ea, eb, ee, oa, ob, oe, ne;
+  EdgeColour(const Grid& g, int e)
+      : ea(e == 0 ? 1 : 0), eb(e == 2 ? 1 : 2), ee(e), oa(g.offset[ea] - g.ng[ea]), ob(g.offset[eb] - g.ng[eb]),
+        oe(e < g.dim ? g.offset[e] - g.ng[e] : 0), ne(g.dim == 3 ? 2 : 1) {}  // 2D: one edge along e, no e colour
+  KOKKOS_INLINE_FUNCTION int operator()(int i, int j, int k) const {
+    const int q[3] = {i, j, k};
+    return (q[ea] + oa) % 3 + 3 * ((q[eb] + ob) % 3) + 9 * ((q[ee] + oe) % ne);
+  }
+};
+
 KOKKOS_INLINE_FUNCTION void unpack_edge(int d, int code, int& i, int& j, int& k) {
   const int sh = edge_bits(d), mask = (1 << sh) - 1;
   i = code & mask;
   j = (code >> sh) & mask;
   k = code >> (2 * sh);
-}
-
-Range3 list_range(int count) {
-  Range3 r;
-  r.lo[0] = r.lo[1] = r.lo[2] = 0;
-  r.hi[0] = count;
-  r.hi[1] = r.hi[2] = 1;
-  return r;
 }
 
 // The blocks of the first count edges of list, factored: entry (q, s) of
@@ -124,7 +129,7 @@ void factor_edges_k(const ViscousStencil& st, const View1<int>& list, int count,
                     const View1<int>& piv) {
   using X = EdgeAxes<D, E>;
   const View4<Real> sa = st.s[X::A], sb = st.s[X::B];
-  par_for("viscous::factor_edges", list_range(count), KOKKOS_LAMBDA(const int n, const int, const int) {
+  par_for("viscous::factor_edges", range_1d(count), KOKKOS_LAMBDA(const int n, const int, const int) {
     constexpr int A = X::A, B = X::B, sab = X::sab, sba = X::sba;
     int i, j, k;
     unpack_edge(D, list(n), i, j, k);
@@ -153,7 +158,7 @@ void smooth_edges_k(const ViscousCoef& c, const ViscousStencil& st, const FaceFi
   const FlatRows<D, B> rb(st.s[B], xa);
   const ScalarField xa_ = x[A], xb_ = x[B], ba = b[A], bb = b[B];
   const IntField aa = c.act[A], ab = c.act[B];
-  par_for("viscous::smooth_edges", list_range(count), KOKKOS_LAMBDA(const int n, const int, const int) {
+  par_for("viscous::smooth_edges", range_1d(count), KOKKOS_LAMBDA(const int n, const int, const int) {
     int i, j, k;
     unpack_edge(D, list(n), i, j, k);
     const int i0 = i - X::bi, j0 = j - X::bj, k0 = k - X::bk;  // q - e_b
@@ -187,19 +192,17 @@ int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<in
       throw std::invalid_argument("viscous: block too large for the edge list (" + std::to_string(most) +
                                   " cells along axis " + std::to_string(ax) + " on one rank)");
   }
-  const int a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
-  const int oa = g.offset[a] - g.ng[a], ob = g.offset[b] - g.ng[b], oe = e < g.dim ? g.offset[e] - g.ng[e] : 0;
+  const EdgeColour colour_of(g, e);
+  const int a = colour_of.ea, b = colour_of.eb;
   const int lo0 = lo[0], lo1 = lo[1], lo2 = lo[2], n0 = n[0], n1 = n[1];
-  const int ai = a == 0, aj = a == 1, ak = a == 2, bi = b == 0, bj = b == 1, bk = b == 2, ea = a, eb = b, ee = e;
-  const int ne = g.dim == 3 ? 2 : 1;  // 2D: one edge along e, no e colour
+  const int ai = a == 0, aj = a == 1, ak = a == 2, bi = b == 0, bj = b == 1, bk = b == 2;
   const IntField sa = stiff[a], sb = stiff[b];
   const long total = long(n[0]) * n[1] * n[2];
   auto hit = [=] KOKKOS_FUNCTION(long l, int& i, int& j, int& k) {
     i = lo0 + int(l % n0);
     j = lo1 + int((l / n0) % n1);
     k = lo2 + int(l / (long(n0) * n1));
-    const int q[3] = {i, j, k};
-    if (colour >= 0 && (q[ea] + oa) % 3 + 3 * ((q[eb] + ob) % 3) + 9 * ((q[ee] + oe) % ne) != colour) return false;
+    if (colour >= 0 && colour_of(i, j, k) != colour) return false;
     return sa(i - bi, j - bj, k - bk) || sa(i, j, k) || sb(i - ai, j - aj, k - ak) || sb(i, j, k);
   };
   const long count = par_scan("viscous::count_edges", total, KOKKOS_LAMBDA(const long l, long& pos, const bool) {
@@ -217,13 +220,12 @@ int list_edges(const Grid& g, const IntField* stiff, int e, int colour, View1<in
 
 int pick_edges(const Grid& g, int e, int colour, const View1<int>& all, int n_all, View1<int>& list) {
   if (e < 0 || e > 2 || (g.dim == 2 && e != 2)) throw std::invalid_argument("viscous: edge orientation out of range");
-  const int a = e == 0 ? 1 : 0, b = e == 2 ? 1 : 2;
-  const int oa = g.offset[a] - g.ng[a], ob = g.offset[b] - g.ng[b], oe = e < g.dim ? g.offset[e] - g.ng[e] : 0;
-  const int ea = a, eb = b, ee = e, ne = g.dim == 3 ? 2 : 1, d = g.dim;
+  const EdgeColour colour_of(g, e);
+  const int d = g.dim;
   auto hit = [=] KOKKOS_FUNCTION(long l) {
-    int q[3];
-    unpack_edge(d, all(l), q[0], q[1], q[2]);
-    return (q[ea] + oa) % 3 + 3 * ((q[eb] + ob) % 3) + 9 * ((q[ee] + oe) % ne) == colour;
+    int i, j, k;
+    unpack_edge(d, all(l), i, j, k);
+    return colour_of(i, j, k) == colour;
   };
   const long count = par_scan("viscous::count_edges", n_all, KOKKOS_LAMBDA(const long l, long& pos, const bool) {
     if (hit(l)) ++pos;

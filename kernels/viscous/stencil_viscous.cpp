@@ -144,11 +144,7 @@ struct SmoothListK {
   static void run(const Grid&, const ViscousCoef& c, const ViscousStencil& st, const FaceField& x,
                   const FaceField& b, const View1<long>& list, int count) {
     const GsUpdate<D, F> gs(c, st, x, b);
-    Range3 r;
-    r.lo[0] = r.lo[1] = r.lo[2] = 0;
-    r.hi[0] = count;
-    r.hi[1] = r.hi[2] = 1;
-    par_for("viscous::smooth_list", r, KOKKOS_LAMBDA(const int n, const int, const int) {
+    par_for("viscous::smooth_list", range_1d(count), KOKKOS_LAMBDA(const int n, const int, const int) {
       int i, j, k;
       unpack_face(list(n), i, j, k);
       gs(i, j, k);
