@@ -69,6 +69,7 @@ struct Scene {
     Real end = 0;   // [s]
     Real revs = 0;  // drum revolutions
     Real co = 0.8;
+    Real co_alpha = 0;   // Courant over faces beside alpha >= co_alpha (0: all faces)
     Real dt_max = 0.01;  // [s]
   } time;
 

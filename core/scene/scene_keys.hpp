@@ -62,6 +62,7 @@ void visit_scene_keys(S& s, F&& f) {
   f("time", "end", s.time.end, opt, "simulated time [s] (or give revs)");
   f("time", "revs", s.time.revs, opt, "drum revolutions to simulate (or give end)");
   f("time", "co", s.time.co, opt, "Courant number");
+  f("time", "co_alpha", s.time.co_alpha, opt, "Courant number over the faces beside alpha >= this (0: all faces)");
   f("time", "dt_max", s.time.dt_max, opt, "largest time step [s]");
   f("solver", "poisson_tol", s.solver.poisson_tol, opt, "relative residual of the pressure solve");
   f("solver", "viscous_tol", s.solver.viscous_tol, opt, "relative residual of the viscous solve");

@@ -132,6 +132,7 @@ void check_numerics(const Scene& s) {
     require_positive("time.end", t.end);
   }
   if (!(t.co > 0 && t.co <= 1)) fail("time.co", t.co, "must be in (0, 1]");
+  if (!(t.co_alpha >= 0 && t.co_alpha <= 1)) fail("time.co_alpha", t.co_alpha, "must be in [0, 1]");
   require_positive("time.dt_max", t.dt_max);
   require_open("solver.poisson_tol", s.solver.poisson_tol, 0, 1);
   require_open("solver.viscous_tol", s.solver.viscous_tol, 0, 1);

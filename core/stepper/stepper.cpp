@@ -31,6 +31,7 @@ momentum::EmptiedMode emptied_mode(const std::string& name) {
 StepperOptions stepper_options(const Scene& scene) {
   StepperOptions o;
   o.co = scene.time.co;
+  o.co_alpha = scene.time.co_alpha;
   o.dt_max = scene.time.dt_max;
   o.poisson_tol = scene.solver.poisson_tol;
   o.viscous_tol = scene.solver.viscous_tol;
@@ -277,7 +278,8 @@ void Stepper::update_properties() {
 }
 
 Real Stepper::time_step() const {
-  const Real umax = s_.dec->max(momentum::max_abs(s_.local(), s_.state.u, s_.geom.aperture));
+  const ScalarField phase = opt_.co_alpha > 0 ? s_.state.alpha : ScalarField();
+  const Real umax = s_.dec->max(momentum::max_abs(s_.local(), s_.state.u, s_.geom.aperture, phase, opt_.co_alpha));
   const Real h = s_.local().h;
   Real dt = opt_.dt_max;
   if (umax > 0) dt = std::min(dt, opt_.co * h / umax);

@@ -57,6 +57,9 @@ struct StepStats {
 
 struct StepperOptions {
   Real co = 0.8, dt_max = 0.01;
+  // The Courant number's faces: those beside a cell of alpha >= co_alpha; 0:
+  // every open face, the air's too (time.co_alpha, docs/stepper.md).
+  Real co_alpha = 0;
   Real gravity = 9.81;
   Real poisson_tol = 1e-8, viscous_tol = 1e-8;
   int poisson_max_iterations = 200, viscous_max_cycles = 100;

@@ -106,7 +106,10 @@ void divergence_rhs(const Grid& g, const FaceField& u, const ScalarField& kappa,
 void correct_velocity(const Grid& g, const FaceField& u, const ScalarField& q, const FaceField& beta_f,
                       const Couplings& cpl, Real scale);
 
-Real max_abs(const Grid& g, const FaceField& u, const ScalarField aperture[3]);  // over open faces
+// max |u_f| over the open faces; with alpha given, only over the faces beside
+// a cell of alpha >= alpha_min (the granular Courant number, time.co_phase).
+Real max_abs(const Grid& g, const FaceField& u, const ScalarField aperture[3], const ScalarField& alpha = {},
+             Real alpha_min = 0);
 long count_nonfinite(const Grid& g, const FaceField& u, const ScalarField& p);
 
 }  // namespace drum::momentum

@@ -42,14 +42,19 @@ void correct_velocity(const Grid& g, const FaceField& u, const ScalarField& q, c
   }
 }
 
-Real max_abs(const Grid& g, const FaceField& u, const ScalarField aperture[3]) {
+Real max_abs(const Grid& g, const FaceField& u, const ScalarField aperture[3], const ScalarField& alpha,
+             Real alpha_min) {
   Real m = 0;
+  const bool phase = alpha.size() > 0;  // empty: every open face counts
   for (int f = 0; f < g.dim; ++f) {
-    const ScalarField uf = u[f], af = aperture[f];
+    const ScalarField uf = u[f], af = aperture[f], al = alpha;
     const bool cut = af.size() > 0;  // empty: a box, every face open
+    const int di = f == 0, dj = f == 1, dk = f == 2;
     Real mf = 0;
     par_reduce("momentum::max_abs", g.faces(f), KOKKOS_LAMBDA(int i, int j, int k, Real& acc) {
-      const Real a = (!cut || af(i, j, k) > 0) ? kmath::fabs(uf(i, j, k)) : Real(0);
+      const bool open = !cut || af(i, j, k) > 0;
+      const bool counted = !phase || kmath::max(al(i, j, k), al(i - di, j - dj, k - dk)) >= alpha_min;
+      const Real a = open && counted ? kmath::fabs(uf(i, j, k)) : Real(0);
       if (a > acc) acc = a;
     }, Kokkos::Max<Real>(mf));
     m = mf > m ? mf : m;

@@ -228,6 +228,7 @@ bad "grid.cells" --cells 100000 --out @OUT@
 bad "drum.length" --scene mix-colour --dim 3 --out @OUT@
 bad "time.co" --set time.co=0 --out @OUT@
 bad "time.co" --set time.co=1.5 --out @OUT@
+bad "time.co_alpha" --set time.co_alpha=1.5 --out @OUT@
 bad "time.dt_max" --set time.dt_max=0 --out @OUT@
 bad "time.end" --time 5 --revs 3 --out @OUT@
 bad "time.revs" --revs -2 --out @OUT@

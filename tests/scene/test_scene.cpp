@@ -157,6 +157,7 @@ TEST_CASE("every bad value is an InputError naming its key", "[scene][unit]") {
       {"material.eta_max", "0", "exceed air.eta"}, {"air.rho", "-1", "> 0"},
       {"grid.dim", "4", "2 or 3"},              {"grid.cells", "2", ">= 8"},
       {"time.co", "0", "(0, 1]"},               {"time.co", "1.5", "(0, 1]"},
+      {"time.co_alpha", "-0.1", "[0, 1]"},      {"time.co_alpha", "1.5", "[0, 1]"},
       {"time.dt_max", "0", "> 0"},              {"time.revs", "-1", "> 0"},
       {"time.revs", "0", "> 0"},                {"solver.poisson_tol", "-1e-8", "(0, 1)"},
       {"solver.viscous_tol", "1", "(0, 1)"},    {"solver.picard", "-1", "[0, 100]"},

@@ -157,3 +157,25 @@ TEST_CASE("box stepper: a tilted periodic layer accelerates, the same on 1 and N
   CHECK(std::fabs(ua - ub) <= 1e-10 * std::fabs(ub));
   CHECK(std::fabs(max_abs_u(a) - max_abs_u(b)) <= 1e-10 * max_abs_u(b));
 }
+
+// time.co_alpha: the Courant number's max |u| over the faces beside a cell
+// of alpha >= co_alpha only. Layer rows j < 12 (alpha 1), air above; u_x = 1
+// in the layer and 5 in the air, u_y = 3 everywhere: the y faces of row 12
+// touch the layer's top row, so the masked max is 3, the unmasked one 5.
+TEST_CASE("max_abs: the Courant velocity over the granular faces only", "[box][unit]") {
+  DrumSetup s = layer_box(MPI_COMM_WORLD, true, Real3{{0, -9.81, 0}});
+  const Grid g = s.local();
+  const ScalarField ux = s.state.u[0], uy = s.state.u[1];
+  par_for("test::ux", g.all_faces(0), KOKKOS_LAMBDA(int i, int j, int k) {
+    ux(i, j, k) = g.global_index(1, j) < 12 ? Real(1) : Real(5);
+  });
+  Kokkos::deep_copy(uy, Real(3));
+  const auto umax = [&](Real alpha_min) {
+    return s.dec->max(momentum::max_abs(g, s.state.u, s.geom.aperture, s.state.alpha, alpha_min));
+  };
+  CHECK(s.dec->max(momentum::max_abs(g, s.state.u, s.geom.aperture)) == Real(5));
+  CHECK(umax(0.5) == Real(3));
+  CHECK(umax(1.5) == Real(0));  // no cell reaches it: no face counts
+  Kokkos::deep_copy(uy, Real(0.5));
+  CHECK(umax(0.5) == Real(1));
+}
