@@ -86,7 +86,7 @@ struct Scene {
     int viscous_max_cycles = 100;
     int viscous_sweeps = 4;        // pre- and post-smoothing sweeps of the viscous V-cycle
     int viscous_block_sweeps = 1;  // corner (2D) / edge (3D) block passes at stiff faces
-    int viscous_stiff_sweeps = 16; // extra sweeps on the stiff faces
+    int viscous_stiff_sweeps = 4;  // extra sweeps on the stiff faces
     int viscous_restart = 30;      // GMRES restart length
     // The half drum's box sides in the viscous multigrid (docs/viscous.md "Session 8").
     bool viscous_odd_coarsening = true;  // odd counts at a no-slip box end coarsen to ceil(n/2)

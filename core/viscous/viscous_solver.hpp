@@ -70,8 +70,10 @@ struct ViscousOptions {
   // from a same-family neighbour's by more than stiff_ratio (the free
   // surface's jump, the plug's edge, small cut cells). 0 = none
   // (docs/viscous.md: santos start-up 27 -> 14 cycles at most at N = 64,
-  // 36 -> 15 at N = 128).
-  int stiff_sweeps = 16;
+  // 36 -> 15 at N = 128, with 16). 4 since session 12: with the corner and
+  // edge blocks 4 take the cycle counts of 16 within 0.3 per step on the
+  // santos and ding runs measured there, at 10-16 % less CPU.
+  int stiff_sweeps = 4;
   Real stiff_ratio = 2;
   // Boundary relaxation: the faces closer than wall_layers h (along the grid
   // axes) to the walls in wall_band (1 drum disc, 2 box sides, 3 both) whose
