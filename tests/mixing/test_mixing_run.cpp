@@ -115,6 +115,9 @@ TEST_CASE("mixing: two identical species step exactly like the mono-disperse bed
 // reset option for p in cells the VoF step emptied is a threshold on alpha,
 // so a cell whose alpha lands beside it on one rank count and not on the
 // other is reset on one only: 4 ranks u 3.2e-10 (measured 2026-12-13).
+// blend (the default since session 12) has no threshold and sums its gauge
+// with repro::sums: every field bitwise on 2 and 4 ranks; the figures are
+// plain diagnostic sums, 4e-15 apart at most (measured 2026-12-24).
 static void check_rank_agreement(const char* emptied_pressure, Real tol) {
   const Scene sc = mix_scene("mix-density", 32, {{"solver.poisson_tol", "1e-12"}, {"solver.viscous_tol", "1e-12"},
                                                  {"solver.emptied_pressure", emptied_pressure}});
@@ -143,4 +146,5 @@ static void check_rank_agreement(const char* emptied_pressure, Real tol) {
 TEST_CASE("mixing: 20 bi-disperse steps give the same c and figures on 1 rank and on all ranks", "[mixing][mpi]") {
   check_rank_agreement("keep", 1e-10);
   check_rank_agreement("reset", 1e-9);
+  check_rank_agreement("blend", 1e-13);
 }

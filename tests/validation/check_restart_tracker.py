@@ -3,8 +3,8 @@
 
 For two short 2D runs at 16 cells -- santos at 1.45 rad/s for 5 s and
 balmforth at 0.4 rad/s for 8 s (the slumping oscillation the tracker
-detects: theta_start, theta_stop, period; santos rolls with a steady
-surface, its window figures angle and std are what it checks) --
+detects: theta_start, theta_stop, period; santos rolls, and its
+window figures angle and std are what it checks) --
 1. the uninterrupted run is the reference;
 2. the same run stopped by SIGTERM once its checkpoint has passed half the
    reference's steps, then `--restart DIR --out DIR` to the end: the summary
@@ -100,9 +100,9 @@ def check(name, args, tmp):
 def main():
     with tempfile.TemporaryDirectory(prefix="drum_restart_tracker_") as tmp:
         a = check("santos", CASES["santos"], tmp)
-        # The rolling santos surface is steady (solver.emptied_pressure = air
-        # removed the jitter the tracker used to see): its window figures
-        # must be there; balmforth carries the oscillation.
+        # santos must have its window figures (angle, std; 2026-12-24, blend
+        # default: rolling, 27.43 +- 1.23 deg, theta_start 28.9; air on the
+        # same binary: 27.47 +- 0.53 deg); balmforth carries the oscillation.
         expect(a["angle_deg"] is not None and a["angle_std_deg"] is not None,
                f"santos reference has window figures (angle {a['angle_deg']}, std {a['angle_std_deg']})")
         b = check("balmforth", CASES["balmforth"], tmp)
