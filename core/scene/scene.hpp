@@ -97,6 +97,10 @@ struct Scene {
     bool viscous_scaled_guess = true;  // start from c (u - Omega x r), c of the smallest residual
     Real viscous_wall_layers = 5;      // band width [h] at the walls of viscous_wall_band, 0 = off
     int viscous_wall_band = 2;         // walls of the band: 0 none, 1 drum disc, 2 box sides, 3 both
+    // Session 12: the coarsest level solved exactly (banded LU of the whole
+    // level), at the first level of at most that many unknowns.
+    bool viscous_coarse_direct = true;
+    int viscous_coarse_direct_max = 400;
   } solver;
 
   struct Output {

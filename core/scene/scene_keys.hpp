@@ -93,6 +93,10 @@ void visit_scene_keys(S& s, F&& f) {
     "viscous multigrid: width [cells] of the local-relaxation band at the walls, 0 = off");
   f("solver", "viscous_wall_band", s.solver.viscous_wall_band, opt,
     "viscous multigrid: walls of that band: 0 none, 1 drum disc, 2 box sides, 3 both");
+  f("solver", "viscous_coarse_direct", s.solver.viscous_coarse_direct, opt,
+    "viscous multigrid: the coarsest level solved exactly (false: symmetric sweeps, the hierarchy as deep as the blocks allow)");
+  f("solver", "viscous_coarse_direct_max", s.solver.viscous_coarse_direct_max, opt,
+    "viscous multigrid: the exact solve sits at the first coarse level of at most this many unknowns (global)");
   f("output", "snapshot_interval", s.output.snapshot_interval, opt, "simulated seconds between snapshots");
   f("output", "checkpoint_interval", s.output.checkpoint_interval, opt,
     "simulated seconds between checkpoints");

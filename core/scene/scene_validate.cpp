@@ -148,6 +148,7 @@ void check_numerics(const Scene& s) {
   if (!(s.solver.viscous_wall_layers >= 0 && s.solver.viscous_wall_layers <= 100))
     fail("solver.viscous_wall_layers", s.solver.viscous_wall_layers, "must be in [0, 100]");
   require_range("solver.viscous_wall_band", s.solver.viscous_wall_band, 0, 3);
+  require_range("solver.viscous_coarse_direct_max", s.solver.viscous_coarse_direct_max, 0, 100000);
   require_positive("output.snapshot_interval", s.output.snapshot_interval);
   require_positive("output.checkpoint_interval", s.output.checkpoint_interval);
   require_positive("output.picture_interval", s.output.picture_interval);

@@ -52,6 +52,8 @@ StepperOptions stepper_options(const Scene& scene) {
   o.viscous.scaled_guess = scene.solver.viscous_scaled_guess;
   o.viscous.wall_layers = scene.solver.viscous_wall_layers;
   o.viscous.wall_band = scene.solver.viscous_wall_band;
+  o.viscous.coarse_direct = scene.solver.viscous_coarse_direct ? 1 : 0;
+  o.viscous.coarse_direct_max = scene.solver.viscous_coarse_direct_max;
   return o;
 }
 

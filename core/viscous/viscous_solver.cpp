@@ -107,6 +107,29 @@ void trace_residual(const Grid& g, const ViscousCoef& c, const IntField* stiff, 
   }
 }
 
+// Global count of the unknown faces of a level (each face once: the owned
+// cells' lower faces; the upper outer face is a wall face).
+long count_unknowns(const Decomposition& dec, const Grid& g, const ViscousCoef& c) {
+  long n = 0;
+  for (int f = 0; f < g.dim; ++f) {
+    const IntField act = c.act[f];
+    n += long(par_sum("viscous::count", g.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+      return Real(act(i, j, k));
+    }));
+  }
+  return dec.sum(n);
+}
+
+// The exact coarsest solve needs the assembled rows and a global numbering
+// that does not wrap (no periodic side).
+bool direct_possible(const Decomposition& dec, const ViscousDomain& dom, const ViscousOptions& opt) {
+  bool periodic = false;
+  for (int a = 0; a < 3; ++a)
+    periodic = periodic || dec.periodic()[a] != 0 || (!dom.drum && (dom.side[a][0] == Side::periodic ||
+                                                                    dom.side[a][1] == Side::periodic));
+  return opt.coarse_direct != 0 && opt.assembled != 0 && !periodic;
+}
+
 }  // namespace
 
 ViscousSolver::ViscousSolver(const Decomposition& dec, const ViscousDomain& dom, ViscousOptions opt)
@@ -130,7 +153,12 @@ ViscousSolver::ViscousSolver(const Decomposition& dec, const ViscousDomain& dom,
     if (opt_.assembled && opt_.stiff_sweeps > 0 && int(lv_.size()) < opt_.stiff_levels)
       for (int f = 0; f < g.dim; ++f)
         for (int c = 0; c < 2; ++c) L.stiff_list[f][c] = View1<long>("viscous::stiff_list", 0);  // grown by list_faces
+    L.unknowns = count_unknowns(dec, g, L.c);
     lv_.push_back(L);
+    if (direct_possible(dec, dom, opt_) && lv_.size() > 1 && L.unknowns <= opt_.coarse_direct_max) {
+      direct_ = std::make_shared<CoarseDirect>(dec, g, L.c);
+      break;
+    }
     Grid c;
     Real3 hi_c = hi;
     const long ok = coarsen_grid(g, dom, opt_.min_coarse, opt_.odd_coarsening != 0, c, hi_c) ? 1 : 0;
@@ -145,14 +173,15 @@ ViscousSolver::ViscousSolver(const Decomposition& dec, const ViscousDomain& dom,
   bk_ = FaceField(g0, "viscous::bk");
   rk_ = lv_[0].r;  // the V-cycle's fine residual is scratch between the Krylov residuals
   w_ = FaceField(g0, "viscous::w");
-  long n = 0;
-  for (int f = 0; f < g0.dim; ++f) {
-    const IntField act = lv_[0].c.act[f];
-    n += long(par_sum("viscous::count", g0.cells(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
-      return Real(act(i, j, k));
-    }));
+  unknowns_ = lv_[0].unknowns;
+  if (opt_.trace && dec.rank() == 0) {
+    for (const Level& L : lv_)
+      std::fprintf(stderr, "viscous levels: %d x %d x %d, %ld unknowns\n", L.g.n_global[0], L.g.n_global[1],
+                   L.g.dim == 3 ? L.g.n_global[2] : 1, L.unknowns);
+    if (direct_)
+      std::fprintf(stderr, "viscous levels: coarsest solved directly, n %ld, band %d / %d\n", direct_->unknowns(),
+                   direct_->lower(), direct_->upper());
   }
-  unknowns_ = dec.sum(n);
 }
 
 void ViscousSolver::exchange(const FaceField& x, const Grid& g) const {
@@ -210,6 +239,7 @@ void ViscousSolver::set_dt(Real dt) {
         if (opt_.assembled)
           for (int c = 0; c < 2; ++c) L.stiff_count[f][c] = list_faces(L.g, f, c, L.stiff[f], L.stiff_list[f][c]);
       }
+    if (direct_ && &L == &lv_.back()) direct_->factor(L.st);
     if (grow)
       for (int e = (L.g.dim == 3 ? 0 : 2); e < 3; ++e) {
         const int n_all = list_edges(L.g, L.stiff, e, -1, edge_all_);  // one scan of the box, then per colour
@@ -286,6 +316,10 @@ void ViscousSolver::vcycle(int l) {
   Level& L = lv_[l];
   if (l + 1 == levels()) {
     ScopedRegion region("viscous::coarsest");
+    if (l > 0 && direct_) {
+      direct_->solve(L.b, L.x);
+      return;
+    }
     if (l > 0) {
       for (int s = 0; s < opt_.coarse_sweeps; ++s) { sweep(l, true); sweep(l, false); }
       return;

@@ -12,7 +12,8 @@
 // no tolerance inside), so the one basis V suffices; FGMRES (the bases V and
 // Z = M^-1 V, twice the memory, one V-cycle less per restart cycle) is
 // ViscousOptions::flexible. Levels coarsened by 2 while every block allows
-// it (an odd count to ceil(n / 2) at a no-slip box end), coefficients
+// it (an odd count to ceil(n / 2) at a no-slip box end) and down to the
+// first level small enough for the exact coarse solve (coarse_direct), coefficients
 // rediscretised on every level (rho_f and eta averaged, edge eta re-averaged, the wall distances of the
 // coarse grid itself), symmetric red-black Gauss-Seidel by face family on
 // rows assembled once per solve (ViscousOptions::assembled).
@@ -21,9 +22,11 @@
 // ||rhs - A u||_2 / ||rhs||_2 over the unknown faces (absolute if rhs = 0).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/decomposition.hpp"
+#include "core/viscous/coarse_direct.hpp"
 #include "core/viscous/viscous_walls.hpp"
 #include "kernels/viscous/viscous_ops.hpp"
 
@@ -37,7 +40,17 @@ struct SolveStats {
 
 struct ViscousOptions {
   int pre_sweeps = 4, post_sweeps = 4;
-  int coarse_sweeps = 40;  // symmetric sweeps on the coarsest level
+  int coarse_sweeps = 40;  // symmetric sweeps on the coarsest level (coarse_direct = 0 or not used)
+  // 1: the hierarchy ends at the first level below the finest whose global
+  // unknown count is at most coarse_direct_max, and that level is solved
+  // exactly (CoarseDirect: banded LU of the whole level on every rank), so
+  // the depth and the bits do not depend on the rank count wherever every
+  // rank count in use reaches that level; where none is reached (a block
+  // that cannot halve first, a periodic side, matrix-free rows, the
+  // one-level hierarchy) the coarse_sweeps stay. 0: coarsen while every block
+  // allows it, coarse_sweeps on the last level (docs/viscous.md "Session 12").
+  int coarse_direct = 1;
+  long coarse_direct_max = 400;
   int min_coarse = 4;      // coarsest level has at least this many cells per axis
   // 1: an odd cell count coarsens to ceil(n / 2) where the axis ends in a
   // no-slip wall (the 3D half drum's end wall: 62 -> 31 -> 16 -> 8), the wall
@@ -139,6 +152,9 @@ class ViscousSolver {
   long unknowns() const { return unknowns_; }  // global count of unknown faces
   Real guess_scale() const { return last_guess_scale_; }  // c of the last solve's scaled guess (1 when off)
   int krylov_vectors() const { return int(V_.size() + Z_.size()); }  // face vectors of the Krylov bases held
+  // The coarsest level's exact solve (ViscousOptions::coarse_direct), or null.
+  const CoarseDirect* coarse_direct() const { return direct_.get(); }
+  long level_unknowns(int l) const { return lv_[l].unknowns; }  // global
 
  private:
   struct Level {
@@ -151,6 +167,7 @@ class ViscousSolver {
     int stiff_count[3][2] = {{0, 0}, {0, 0}, {0, 0}};
     View1<int> edge_list[3][18];  // corner_sweeps: the edges per orientation and colour
     int edge_count[3][18] = {};
+    long unknowns = 0;  // global count of the level's unknown faces
     View1<Real> edge_lu[3][18];  // their 4 x 4 blocks factored in set_dt (factor_edges)
     View1<int> edge_piv[3][18];
   };
@@ -165,6 +182,7 @@ class ViscousSolver {
   Real last_guess_scale_ = 1;
   Real trace_scale_ = 1;  // ||rhs|| of the solve being traced
   std::vector<FaceField> V_, Z_;
+  std::shared_ptr<CoarseDirect> direct_;
   long unknowns_ = 0;
   bool updated_ = false;
 

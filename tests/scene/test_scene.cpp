@@ -167,6 +167,7 @@ TEST_CASE("every bad value is an InputError naming its key", "[scene][unit]") {
       {"solver.viscous_stiff_sweeps", "-1", "[0, 1000]"},
       {"solver.viscous_wall_layers", "-0.5", "[0, 100]"}, {"solver.viscous_wall_layers", "101", "[0, 100]"},
       {"solver.viscous_wall_band", "-1", "[0, 3]"}, {"solver.viscous_wall_band", "4", "[0, 3]"},
+      {"solver.viscous_coarse_direct_max", "-1", "[0, 100000]"},
       {"solver.emptied_blend_alpha", "0", "(0, 1]"}, {"solver.emptied_blend_alpha", "1.5", "(0, 1]"},
       {"output.snapshot_interval", "0", "> 0"}, {"name", "a b", "letters"},
       {"description", "two\nlines", "one line"},

@@ -190,6 +190,8 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(d.viscous.scaled_guess == vo.scaled_guess);
   CHECK(d.viscous.wall_layers == vo.wall_layers);
   CHECK(d.viscous.wall_band == vo.wall_band);
+  CHECK(d.viscous.coarse_direct == vo.coarse_direct);
+  CHECK(d.viscous.coarse_direct_max == vo.coarse_direct_max);
 
   const std::vector<SceneOverride> o = {{"grid.cells", "32"},
                             {"solver.poisson_max_iterations", "77"},
@@ -204,6 +206,8 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
                             {"solver.viscous_scaled_guess", "false"},
                             {"solver.viscous_wall_layers", "2.5"},
                             {"solver.viscous_wall_band", "3"},
+                            {"solver.viscous_coarse_direct", "false"},
+                            {"solver.viscous_coarse_direct_max", "99"},
                             {"solver.vof_open_polygon", "false"}};
   const StepperOptions s = stepper_options(load_scene("santos", o, scene_search_dirs(DRUM_SCENE_DIR)));
   CHECK(s.poisson_max_iterations == 77);
@@ -219,5 +223,7 @@ TEST_CASE("stepper: the solver scene keys default to the solvers' own defaults a
   CHECK(s.viscous.scaled_guess == 0);
   CHECK(s.viscous.wall_layers == 2.5);
   CHECK(s.viscous.wall_band == 3);
+  CHECK(s.viscous.coarse_direct == 0);
+  CHECK(s.viscous.coarse_direct_max == 99);
   CHECK(!s.vof_open_polygon);
 }

@@ -36,6 +36,8 @@ viscous::ViscousOptions env_options() {
   o.pre_sweeps = ienv("V_PRE", o.pre_sweeps);
   o.post_sweeps = ienv("V_POST", o.post_sweeps);
   o.coarse_sweeps = ienv("V_CS", o.coarse_sweeps);
+  o.coarse_direct = ienv("V_DIRECT", o.coarse_direct);
+  o.coarse_direct_max = ienv("V_DIRECT_MAX", int(o.coarse_direct_max));
   o.min_coarse = ienv("V_MINC", o.min_coarse);
   o.restart = ienv("V_RESTART", o.restart);
   o.gamma = ienv("V_GAMMA", o.gamma);
