@@ -100,7 +100,7 @@ struct Scene {
     // Session 12: the coarsest level solved exactly (banded LU of the whole
     // level), at the first level of at most that many unknowns.
     bool viscous_coarse_direct = true;
-    int viscous_coarse_direct_max = 400;
+    int viscous_coarse_direct_max = 200;
   } solver;
 
   struct Output {

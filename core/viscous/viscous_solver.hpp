@@ -50,7 +50,7 @@ struct ViscousOptions {
   // one-level hierarchy) the coarse_sweeps stay. 0: coarsen while every block
   // allows it, coarse_sweeps on the last level (docs/viscous.md "Session 12").
   int coarse_direct = 1;
-  long coarse_direct_max = 400;
+  long coarse_direct_max = 200;
   int min_coarse = 4;      // coarsest level has at least this many cells per axis
   // 1: an odd cell count coarsens to ceil(n / 2) where the axis ends in a
   // no-slip wall (the 3D half drum's end wall: 62 -> 31 -> 16 -> 8), the wall
