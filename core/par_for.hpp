@@ -102,6 +102,44 @@ void par_reduce(const std::string& label, const Range3& r, const F& f, const Red
   }
 }
 
+// Lanes of par_reduce_lanes: 4 on a host (two SSE2 or one AVX register of
+// doubles), 1 on a device (its threads are the lanes).
+constexpr int kLanes = kHostRows ? 4 : 1;
+
+// par_reduce for a reducer whose join is exact and order-free (the maxima
+// of core/repro_sum.hpp): f(i, j, k, lane, acc) with 0 <= lane < kLanes,
+// where the lanes of acc are independent accumulators. On a host every row
+// fills a row-local value, cell i0 + 4 m + l into lane l, and joins it into
+// the thread's at the row's end: -O3 vectorises the independent lanes,
+// where it keeps a one-accumulator floating-point max or sum scalar (it may
+// not reorder them). On a device lane is 0 and this is par_reduce.
+template <class F, class Reducer>
+void par_reduce_lanes(const std::string& label, const Range3& r, const F& f, const Reducer& reducer) {
+  using V = typename Reducer::value_type;
+  if constexpr (kHostRows) {
+    if (r.extent(1) * r.extent(2) > 1) {
+      const Rows rows{r.lo[1], r.lo[2], r.extent(1)};
+      const int i0 = r.lo[0], i1 = r.hi[0];
+      Kokkos::parallel_reduce(
+          label, row_policy(r),
+          [=](const long l, V& acc) {
+            const int j = rows.j(l), k = rows.k(l);
+            V loc;
+            reducer.init(loc);
+            int i = i0;
+            for (; i + kLanes <= i1; i += kLanes)
+              for (int ln = 0; ln < kLanes; ++ln) f(i + ln, j, k, ln, loc);
+            for (; i < i1; ++i) f(i, j, k, 0, loc);
+            reducer.join(acc, loc);
+          },
+          reducer);
+      return;
+    }
+  }
+  par_reduce(
+      label, r, KOKKOS_LAMBDA(const int i, const int j, const int k, V& acc) { f(i, j, k, 0, acc); }, reducer);
+}
+
 // Convenience: sum of f(i, j, k) over a range.
 template <class F>
 Real par_sum(const std::string& label, const Range3& r, const F& f) {

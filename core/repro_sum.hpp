@@ -8,16 +8,17 @@
 // summation, here with integer words):
 //   1. M = global max |t| (exact: a max does not depend on order); the scale
 //      2^E is the power of two just above M.
-//   2. every term y = t 2^(30-E) (|y| < 2^30, exact) is split into three
-//      integer words of 30 bits, y = w0 + w1 2^-30 + w2 2^-60 (truncation,
-//      exact operations); the words are summed with Kokkos' integer sum and
-//      MPI_INT64_T MPI_SUM. Integer addition is associative, so the sums are
-//      the same whatever the order; one conversion gives the (correctly
+//   2. every term y = t 2^(30-E) (|y| < 2^30, exact) is rounded to the
+//      nearest multiple of 2^-60 and split into three integer words,
+//      y ~ w0 + w1 2^-30 + w2 2^-60 (|w| <= 2^30), by exact double
+//      operations; the words are summed as 64-bit integers (Kokkos, then
+//      MPI_INT64_T MPI_SUM). Integer addition is associative, so the sums
+//      are the same whatever the order; one conversion gives the (correctly
 //      rounded) double of the exact integer total.
-// Precision: each term loses less than 2^-90 M (bits below 2^(E-90)); the
-// result is within n 2^-90 M of the exact sum of n terms, n < 2^33 terms in
-// all (the headroom of 30-bit words in int64; more throws). A non-finite
-// term makes the result NaN (the callers' checks of !(x > 0) then stop).
+// Precision: each term is off by at most 2^-91 M (half of 2^(E-90)); the
+// result is within n 2^-91 M of the exact sum of n terms, n < 2^33 terms in
+// all (the headroom of the words in int64; more throws). A non-finite term
+// makes the result NaN (the callers' checks of !(x > 0) then stop).
 // Cost: two launches and two allreduces per call instead of one of each.
 //
 // Comm: anything with max(Real* v, int n) and sum_exact(std::int64_t* v,
@@ -27,9 +28,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
+#include "core/kokkos_compat.hpp"
 #include "core/par_for.hpp"
 
 namespace drum::repro {
@@ -38,53 +41,93 @@ constexpr int kWordBits = 30;
 constexpr int kWords = 3;
 constexpr long kMaxTerms = long(1) << 33;
 
-// N running maxima of |t| (0 is the identity: |t| >= 0; a non-finite term
-// gives +inf).
+// N running maxima of |t| in kLanes lanes (par_reduce_lanes; 0 is the
+// identity: |t| >= 0), and beside each a sum of t - t: 0, or NaN once a
+// term was inf or NaN; value() is then +inf. No branch: the lanes vectorise.
 template <int N>
 struct MaxAbs {
-  Real v[N];
+  Real v[N][kLanes];
+  Real nf[N][kLanes];
   KOKKOS_INLINE_FUNCTION MaxAbs() {
-    for (int a = 0; a < N; ++a) v[a] = 0;
+    for (int a = 0; a < N; ++a)
+      for (int l = 0; l < kLanes; ++l) v[a][l] = nf[a][l] = 0;
   }
-  KOKKOS_INLINE_FUNCTION void add(int a, Real t) {
-    const Real m = t < 0 ? -t : t;
-    if (!(m <= Real(1.7976931348623157e308))) v[a] = Real(1e308) * Real(10);  // NaN or inf
-    else if (m > v[a]) v[a] = m;
+  KOKKOS_INLINE_FUNCTION void add(int a, Real t, int lane = 0) {
+    const Real m = kmath::fabs(t);
+    v[a][lane] = m > v[a][lane] ? m : v[a][lane];  // a NaN leaves v; nf has it
+    nf[a][lane] += t - t;
+  }
+  // The maximum over the lanes (+inf where a term was not finite).
+  KOKKOS_INLINE_FUNCTION Real value(int a) const {
+    Real m = v[a][0], f = nf[a][0];
+    for (int l = 1; l < kLanes; ++l) m = v[a][l] > m ? v[a][l] : m, f += nf[a][l];
+    return f == 0 ? m : Real(1e308) * Real(10);
   }
   KOKKOS_INLINE_FUNCTION void join(const MaxAbs& o) {
     for (int a = 0; a < N; ++a)
-      if (o.v[a] > v[a]) v[a] = o.v[a];
+      for (int l = 0; l < kLanes; ++l) {
+        v[a][l] = o.v[a][l] > v[a][l] ? o.v[a][l] : v[a][l];
+        nf[a][l] += o.nf[a][l];
+      }
   }
   KOKKOS_INLINE_FUNCTION void join(const volatile MaxAbs& o) volatile {
     for (int a = 0; a < N; ++a)
-      if (o.v[a] > v[a]) v[a] = o.v[a];
+      for (int l = 0; l < kLanes; ++l) {
+        v[a][l] = o.v[a][l] > v[a][l] ? o.v[a][l] : v[a][l];
+        nf[a][l] += o.nf[a][l];
+      }
   }
 };
 
-// N fixed-point accumulators of kWords integer words each.
+// The bits of a double as an integer (memcpy: the defined way to look at
+// them; compilers make it a register move).
+KOKKOS_INLINE_FUNCTION std::uint64_t bits_of(Real x) {
+  std::uint64_t u;
+  memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+// sigma = 1.5 2^52: for |x| < 2^51, T = x + sigma is rounded to the
+// integer nearest x (the sum's ulp is 1; ties to even, a function of x
+// alone since sigma is fixed), T - sigma is that integer exactly, and the
+// bits of T are those of sigma plus it, so the word is had without a
+// double->int64 conversion (which does not vectorise without AVX-512).
+constexpr Real kSigma = 6755399441055744.0;
+
+// N fixed-point accumulators of kWords words each: sums, modulo 2^64, of
+// the bits of T = sigma + word (words() subtracts the count times the bits
+// of sigma). Unsigned integer sums: any order gives the same bits, and
+// compilers vectorise them (where a double sum must keep its order).
 template <int N>
 struct Words {
-  std::int64_t w[N][kWords];
+  std::uint64_t w[N][kWords];
   KOKKOS_INLINE_FUNCTION Words() {
     for (int a = 0; a < N; ++a)
       for (int b = 0; b < kWords; ++b) w[a][b] = 0;
   }
-  // y = t * s0 * s1 with |y| < 2^30: every operation below is exact. The
-  // words are w0 = trunc(y), w1 = trunc((y - w0) 2^30), w2 = the next 30
-  // bits (truncation towards zero). Two conversions instead of three: since
-  // w0 and (y - w0) have the same sign, trunc(y 2^30) = w0 2^30 + w1 (< 2^60,
-  // an int64), split by an integer division that truncates the same way;
-  // the remainder y 2^30 - h is exact (a double's fractional part; h is
-  // exact as a double, y 2^30 being an integer when |y 2^30| >= 2^52).
+  // y = t * s0 * s1 with |y| < 2^30; every operation below is exact:
+  // w0 = nearest(y), x1 = (y - w0) 2^30 (|x1| <= 2^29), w1 = nearest(x1),
+  // x2 = (x1 - w1) 2^30, w2 = nearest(x2). The total w0 2^60 + w1 2^30 + w2
+  // is y 2^60 rounded to the nearest integer (ties to even: the upper words
+  // add an even integer).
   KOKKOS_INLINE_FUNCTION void add(int a, Real t, Real s0, Real s1) {
-    constexpr std::int64_t unit = std::int64_t(1) << kWordBits;
+    constexpr Real unit = Real(std::int64_t(1) << kWordBits);
     static_assert(kWords == 3, "the split below makes three words");
-    const Real y1 = t * s0 * s1 * Real(unit);
-    const std::int64_t h = std::int64_t(y1);  // truncation towards zero
-    const std::int64_t w0 = h / unit;         // truncates towards zero: trunc(y)
-    w[a][0] += w0;
-    w[a][1] += h - w0 * unit;
-    w[a][2] += std::int64_t((y1 - Real(h)) * Real(unit));
+    const Real x0 = t * s0 * s1;
+    const Real T0 = x0 + kSigma;
+    const Real x1 = (x0 - (T0 - kSigma)) * unit;
+    const Real T1 = x1 + kSigma;
+    const Real x2 = (x1 - (T1 - kSigma)) * unit;
+    const Real T2 = x2 + kSigma;
+    w[a][0] += bits_of(T0);
+    w[a][1] += bits_of(T1);
+    w[a][2] += bits_of(T2);
+  }
+  // The signed word sums of `count` terms (|sum| < 2^63: exact).
+  void words(long count, std::int64_t* out) const {
+    const std::uint64_t offset = std::uint64_t(count) * bits_of(kSigma);
+    for (int a = 0; a < N; ++a)
+      for (int b = 0; b < kWords; ++b) out[a * kWords + b] = std::int64_t(w[a][b] - offset);
   }
   KOKKOS_INLINE_FUNCTION void join(const Words& o) {
     for (int a = 0; a < N; ++a)
@@ -155,15 +198,17 @@ inline Real to_real(const std::int64_t* w, const Scale& s) {
 template <int N, class Comm, class F>
 void sums_scaled(const Comm& comm, const std::string& label, const Range3& r, const F& terms, MaxAbs<N> mx,
                  Real out[N]) {
-  comm.max(mx.v, N);
+  Real m[N];
+  for (int a = 0; a < N; ++a) m[a] = mx.value(a);
+  comm.max(m, N);
   Scale sc[N];
   bool finite = true;
   for (int a = 0; a < N; ++a) {
-    finite = finite && std::isfinite(mx.v[a]);
-    sc[a] = scale_for(mx.v[a]);
+    finite = finite && std::isfinite(m[a]);
+    sc[a] = scale_for(m[a]);
   }
   if (!finite) {  // every rank sees the same max, so all return here
-    for (int a = 0; a < N; ++a) out[a] = std::isfinite(mx.v[a]) ? Real(0) : std::nan("");
+    for (int a = 0; a < N; ++a) out[a] = std::isfinite(m[a]) ? Real(0) : std::nan("");
     return;
   }
   struct Factors {
@@ -180,13 +225,12 @@ void sums_scaled(const Comm& comm, const std::string& label, const Range3& r, co
       },
       Join<Words<N>>(acc0));
   std::int64_t w[N * kWords + 1];
-  for (int a = 0; a < N; ++a)
-    for (int b = 0; b < kWords; ++b) w[a * kWords + b] = acc0.w[a][b];
+  acc0.words(r.size(), w);
   w[N * kWords] = r.size();
   comm.sum_exact(w, N * kWords + 1);
   if (w[N * kWords] >= kMaxTerms)
     throw std::length_error("repro::sums (" + label + "): " + std::to_string(w[N * kWords]) +
-                            " terms, more than the 2^33 the 30-bit words hold");
+                            " terms, more than the 2^33 the words hold");
   for (int a = 0; a < N; ++a) out[a] = to_real(w + a * kWords, sc[a]);
 }
 
@@ -196,12 +240,12 @@ void sums_scaled(const Comm& comm, const std::string& label, const Range3& r, co
 template <int N, class Comm, class F>
 void sums(const Comm& comm, const std::string& label, const Range3& r, const F& terms, Real out[N]) {
   MaxAbs<N> mx;
-  par_reduce(
+  par_reduce_lanes(
       label + "/scale", r,
-      KOKKOS_LAMBDA(int i, int j, int k, MaxAbs<N>& acc) {
+      KOKKOS_LAMBDA(int i, int j, int k, int lane, MaxAbs<N>& acc) {
         Real t[N];
         terms(i, j, k, t);
-        for (int a = 0; a < N; ++a) acc.add(a, t[a]);
+        for (int a = 0; a < N; ++a) acc.add(a, t[a], lane);
       },
       Join<MaxAbs<N>>(mx));
   sums_scaled<N>(comm, label, r, terms, mx, out);

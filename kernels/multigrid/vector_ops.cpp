@@ -17,12 +17,12 @@ Real dot(const Grid& g, const ScalarField& a, const ScalarField& b) {
 // repro::sums_scaled gives the bits of a two-pass repro::sum.
 repro::MaxAbs<1> apply_dot(const Grid& g, const PoissonCoef& A, const ScalarField& p, const ScalarField& q) {
   repro::MaxAbs<1> mx;
-  par_reduce(
+  par_reduce_lanes(
       "mg::apply_dot", g.cells(),
-      KOKKOS_LAMBDA(int i, int j, int k, repro::MaxAbs<1>& acc) {
+      KOKKOS_LAMBDA(int i, int j, int k, int lane, repro::MaxAbs<1>& acc) {
         const Real v = poisson::apply_at(A, p, i, j, k);
         q(i, j, k) = v;
-        acc.add(0, p(i, j, k) * v);
+        acc.add(0, p(i, j, k) * v, lane);
       },
       repro::Join<repro::MaxAbs<1>>(mx));
   return mx;
@@ -31,13 +31,13 @@ repro::MaxAbs<1> apply_dot(const Grid& g, const PoissonCoef& A, const ScalarFiel
 repro::MaxAbs<1> cg_update(const Grid& g, Real alpha, const ScalarField& p, const ScalarField& q,
                            const ScalarField& x, const ScalarField& r) {
   repro::MaxAbs<1> mx;
-  par_reduce(
+  par_reduce_lanes(
       "mg::cg_update", g.cells(),
-      KOKKOS_LAMBDA(int i, int j, int k, repro::MaxAbs<1>& acc) {
+      KOKKOS_LAMBDA(int i, int j, int k, int lane, repro::MaxAbs<1>& acc) {
         x(i, j, k) += alpha * p(i, j, k);
         const Real v = r(i, j, k) - alpha * q(i, j, k);
         r(i, j, k) = v;
-        acc.add(0, v * v);
+        acc.add(0, v * v, lane);
       },
       repro::Join<repro::MaxAbs<1>>(mx));
   return mx;

@@ -159,36 +159,48 @@ TEST_CASE("repro::sums: one scale per sum, exact integers, zeros, tiny terms and
   CHECK(std::isnan(repro::sum(self, "repro::test_inf", c, KOKKOS_LAMBDA(int i, int, int) { return i == hot ? -inf : Real(1); })));
 }
 
-// The two-conversion split of Words::add against the plain three-word loop
-// (trunc, subtract, scale by 2^30, three times): the same three words for
-// every term, so the same integer total and the same bits as before it.
-TEST_CASE("repro::Words::add splits every term into the words of the three-step truncation", "[repro][unit]") {
-  auto reference = [](Real t, Real s0, Real s1, std::int64_t w[3]) {
+// Words::add against the plain three-word truncation of the int64 split
+// before it (trunc, subtract, scale by 2^30, three times) plus the rounding
+// of the fraction left below the last word: every term's integer total is
+// y 2^60 rounded to the nearest integer, ties to even.
+TEST_CASE("repro::Words::add rounds every term to the nearest unit of its last word", "[repro][unit]") {
+  auto reference = [](Real t, Real s0, Real s1) {
     Real y = t * s0 * s1;
+    __int128 tot = 0;
     for (int b = 0; b < 3; ++b) {
       const std::int64_t q = std::int64_t(y);
-      w[b] = q;
+      tot = tot * (__int128(1) << repro::kWordBits) + q;
       y = (y - Real(q)) * Real(std::int64_t(1) << repro::kWordBits);
     }
+    const Real f = y * 0x1p-30;  // the fraction left, |f| < 1, the sign of the term
+    const bool odd = (tot & 1) != 0;
+    if (f > 0.5 || (f == 0.5 && odd)) tot += 1;
+    if (f < -0.5 || (f == -0.5 && odd)) tot -= 1;
+    return tot;
   };
-  long checked = 0;
+  long checked = 0, ties = 0;
   for (long l = 0; l < 200000; ++l) {
     // terms up to max |t| = m, with m's scale; a few at exactly +-m and
-    // just below it, the rest spread over 80 binades and at the truncation edge
+    // just below it, the rest spread over 80 binades, at the last word's
+    // unit and at exact ties of it
     const Real m = std::pow(2.0, double(long(mix(std::uint64_t(l) + 77) % 200) - 100));
     const repro::Scale sc = repro::scale_for(m);
     Real t = term(l) * 1e-20 * m;  // |t| <= m
     if (l % 11 == 0) t = (l & 1) ? -m : m;
     if (l % 13 == 0) t = std::nextafter(m, 0.0) * ((l & 2) ? -1 : 1);
     if (l % 17 == 0) t = std::ldexp(Real(1), sc.e - 91) * ((l & 4) ? -3 : 3);  // around the last word's unit
+    if (l % 19 == 0) t = std::ldexp(Real(2 * (l % 1000) + 1), sc.e - 91) * ((l & 8) ? -1 : 1), ++ties;  // half units
     repro::Words<1> w;
     w.add(0, t, sc.s0, sc.s1);
-    std::int64_t ref[3];
-    reference(t, sc.s0, sc.s1, ref);
-    for (int b = 0; b < 3; ++b) REQUIRE(w.w[0][b] == ref[b]);
+    std::int64_t words[3];
+    w.words(1, words);
+    const __int128 tot = (__int128(words[0]) << 60) + (__int128(words[1]) << 30) + words[2];
+    REQUIRE(tot == reference(t, sc.s0, sc.s1));
+    for (int b = 0; b < 3; ++b) REQUIRE(std::abs(words[b]) <= (std::int64_t(1) << repro::kWordBits));
     ++checked;
   }
   CHECK(checked == 200000);
+  CHECK(ties > 10000);
 }
 
 // sums_scaled with the local maxima from the caller's own kernel gives the
