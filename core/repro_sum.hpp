@@ -87,11 +87,12 @@ KOKKOS_INLINE_FUNCTION std::uint64_t bits_of(Real x) {
   return u;
 }
 
-// sigma = 1.5 2^52: for |x| < 2^51, T = x + sigma is rounded to the
-// integer nearest x (the sum's ulp is 1; ties to even, a function of x
-// alone since sigma is fixed), T - sigma is that integer exactly, and the
-// bits of T are those of sigma plus it, so the word is had without a
-// double->int64 conversion (which does not vectorise without AVX-512).
+// sigma = 1.5 2^52 u: for |x| < 2^51 u, T = x + sigma is rounded to the
+// multiple of u nearest x (the sum's ulp is u; ties to even, a function of
+// x alone since sigma is fixed), T - sigma is that multiple exactly, and
+// the bits of T are those of sigma plus it over u, so the word is had
+// without a double->int64 conversion (which does not vectorise without
+// AVX-512). kSigma is the one of u = 1.
 constexpr Real kSigma = 6755399441055744.0;
 
 // N fixed-point accumulators of kWords words each: sums, modulo 2^64, of
@@ -105,29 +106,32 @@ struct Words {
     for (int a = 0; a < N; ++a)
       for (int b = 0; b < kWords; ++b) w[a][b] = 0;
   }
-  // y = t * s0 * s1 with |y| < 2^30; every operation below is exact:
-  // w0 = nearest(y), x1 = (y - w0) 2^30 (|x1| <= 2^29), w1 = nearest(x1),
-  // x2 = (x1 - w1) 2^30, w2 = nearest(x2). The total w0 2^60 + w1 2^30 + w2
-  // is y 2^60 rounded to the nearest integer (ties to even: the upper words
-  // add an even integer).
-  KOKKOS_INLINE_FUNCTION void add(int a, Real t, Real s0, Real s1) {
-    constexpr Real unit = Real(std::int64_t(1) << kWordBits);
+  // x0 = t s with |x0| < 2^30 u0 (Scale below: s a power of two, u_b =
+  // 2^-30b u0 the unit of word b, sigma[b] = 1.5 2^52 u_b); every operation
+  // is exact: w0 = nearest(x0 / u0), x1 = x0 - w0 u0 (|x1| <= 2^29 u1), w1 =
+  // nearest(x1 / u1), x2 = x1 - w1 u1, w2 = nearest(x2 / u2). In units of u2
+  // the total w0 2^60 + w1 2^30 + w2 is x0 / u2 rounded to the nearest
+  // integer (ties to even: the upper words add an even integer). Scaling
+  // the units instead of the term takes no multiply between the words.
+  KOKKOS_INLINE_FUNCTION void add(int a, Real t, Real s, const Real* sigma) {
     static_assert(kWords == 3, "the split below makes three words");
-    const Real x0 = t * s0 * s1;
-    const Real T0 = x0 + kSigma;
-    const Real x1 = (x0 - (T0 - kSigma)) * unit;
-    const Real T1 = x1 + kSigma;
-    const Real x2 = (x1 - (T1 - kSigma)) * unit;
-    const Real T2 = x2 + kSigma;
+    const Real x0 = t * s;
+    const Real T0 = x0 + sigma[0];
+    const Real x1 = x0 - (T0 - sigma[0]);
+    const Real T1 = x1 + sigma[1];
+    const Real x2 = x1 - (T1 - sigma[1]);
+    const Real T2 = x2 + sigma[2];
     w[a][0] += bits_of(T0);
     w[a][1] += bits_of(T1);
     w[a][2] += bits_of(T2);
   }
-  // The signed word sums of `count` terms (|sum| < 2^63: exact).
-  void words(long count, std::int64_t* out) const {
-    const std::uint64_t offset = std::uint64_t(count) * bits_of(kSigma);
+  // The signed word sums of `count` terms (|sum| < 2^63: exact); sigma[a]
+  // the sigmas of sum a.
+  template <class S>
+  void words(long count, const S* scale, std::int64_t* out) const {
     for (int a = 0; a < N; ++a)
-      for (int b = 0; b < kWords; ++b) out[a * kWords + b] = std::int64_t(w[a][b] - offset);
+      for (int b = 0; b < kWords; ++b)
+        out[a * kWords + b] = std::int64_t(w[a][b] - std::uint64_t(count) * bits_of(scale[a].sigma[b]));
   }
   KOKKOS_INLINE_FUNCTION void join(const Words& o) {
     for (int a = 0; a < N; ++a)
@@ -164,20 +168,25 @@ struct LocalComm {
   void sum_exact(std::int64_t*, int) const {}
 };
 
-// The scale of one sum: y = t s0 s1 = t 2^(30-E), split in two factors so
-// that neither overflows for any E of a double.
+// The scale of one sum, max |t| < 2^e: the words' units are u_b =
+// 2^(e + p - 30 (b + 1)) for terms t s, s = 2^p. p = 0 (no scaling) unless
+// a sigma would leave the normal range (sigma[0] = 1.5 2^(e + p + 22) <=
+// 2^1023 needs e + p <= 1001, sigma[2] = 1.5 2^(e + p - 38) >= 2^-1022
+// needs e + p >= -984): then p = -+512. The words are those of t 2^(30-e)
+// with units 1, 2^-30, 2^-60, whatever p.
 struct Scale {
   int e = 0;
-  Real s0 = 0, s1 = 0;
+  Real s = 0;  // all terms zero: x0 = 0, the words stay 0
+  Real sigma[kWords] = {kSigma, kSigma, kSigma};
 };
 
 inline Scale scale_for(Real max_abs) {
   Scale s;
-  if (!(max_abs > 0)) return s;  // all terms zero: words stay 0
-  std::frexp(max_abs, &s.e);     // max_abs < 2^e
-  const int shift = kWordBits - s.e, half = shift / 2;
-  s.s0 = std::ldexp(Real(1), half);
-  s.s1 = std::ldexp(Real(1), shift - half);
+  if (!(max_abs > 0)) return s;
+  std::frexp(max_abs, &s.e);  // max_abs < 2^e
+  const int p = s.e > 1001 ? -512 : (s.e < -984 ? 512 : 0);
+  s.s = std::ldexp(Real(1), p);
+  for (int b = 0; b < kWords; ++b) s.sigma[b] = std::ldexp(kSigma, s.e + p - kWordBits * (b + 1));
   return s;
 }
 
@@ -212,20 +221,23 @@ void sums_scaled(const Comm& comm, const std::string& label, const Range3& r, co
     return;
   }
   struct Factors {
-    Real s0[N], s1[N];
+    Real s[N], sigma[N][kWords];
   } f;
-  for (int a = 0; a < N; ++a) f.s0[a] = sc[a].s0, f.s1[a] = sc[a].s1;
+  for (int a = 0; a < N; ++a) {
+    f.s[a] = sc[a].s;
+    for (int b = 0; b < kWords; ++b) f.sigma[a][b] = sc[a].sigma[b];
+  }
   Words<N> acc0;
   par_reduce(
       label, r,
       KOKKOS_LAMBDA(int i, int j, int k, Words<N>& acc) {
         Real t[N];
         terms(i, j, k, t);
-        for (int a = 0; a < N; ++a) acc.add(a, t[a], f.s0[a], f.s1[a]);
+        for (int a = 0; a < N; ++a) acc.add(a, t[a], f.s[a], f.sigma[a]);
       },
       Join<Words<N>>(acc0));
   std::int64_t w[N * kWords + 1];
-  acc0.words(r.size(), w);
+  acc0.words(r.size(), sc, w);
   w[N * kWords] = r.size();
   comm.sum_exact(w, N * kWords + 1);
   if (w[N * kWords] >= kMaxTerms)

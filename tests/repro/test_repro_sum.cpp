@@ -164,8 +164,8 @@ TEST_CASE("repro::sums: one scale per sum, exact integers, zeros, tiny terms and
 // of the fraction left below the last word: every term's integer total is
 // y 2^60 rounded to the nearest integer, ties to even.
 TEST_CASE("repro::Words::add rounds every term to the nearest unit of its last word", "[repro][unit]") {
-  auto reference = [](Real t, Real s0, Real s1) {
-    Real y = t * s0 * s1;
+  auto reference = [](Real t, int e) {
+    Real y = std::ldexp(t, repro::kWordBits - e);  // the old split's t s0 s1 = t 2^(30-e)
     __int128 tot = 0;
     for (int b = 0; b < 3; ++b) {
       const std::int64_t q = std::int64_t(y);
@@ -183,7 +183,8 @@ TEST_CASE("repro::Words::add rounds every term to the nearest unit of its last w
     // terms up to max |t| = m, with m's scale; a few at exactly +-m and
     // just below it, the rest spread over 80 binades, at the last word's
     // unit and at exact ties of it
-    const Real m = std::pow(2.0, double(long(mix(std::uint64_t(l) + 77) % 200) - 100));
+    Real m = std::pow(2.0, double(long(mix(std::uint64_t(l) + 77) % 200) - 100));
+    if (l % 23 == 0) m = std::ldexp(1.0, (l & 16) ? 1010 - int(l % 40) : -1000 + int(l % 60));  // scaled units (p = -+512)
     const repro::Scale sc = repro::scale_for(m);
     Real t = term(l) * 1e-20 * m;  // |t| <= m
     if (l % 11 == 0) t = (l & 1) ? -m : m;
@@ -191,11 +192,11 @@ TEST_CASE("repro::Words::add rounds every term to the nearest unit of its last w
     if (l % 17 == 0) t = std::ldexp(Real(1), sc.e - 91) * ((l & 4) ? -3 : 3);  // around the last word's unit
     if (l % 19 == 0) t = std::ldexp(Real(2 * (l % 1000) + 1), sc.e - 91) * ((l & 8) ? -1 : 1), ++ties;  // half units
     repro::Words<1> w;
-    w.add(0, t, sc.s0, sc.s1);
+    w.add(0, t, sc.s, sc.sigma);
     std::int64_t words[3];
-    w.words(1, words);
+    w.words(1, &sc, words);
     const __int128 tot = (__int128(words[0]) << 60) + (__int128(words[1]) << 30) + words[2];
-    REQUIRE(tot == reference(t, sc.s0, sc.s1));
+    REQUIRE(tot == reference(t, sc.e));
     for (int b = 0; b < 3; ++b) REQUIRE(std::abs(words[b]) <= (std::int64_t(1) << repro::kWordBits));
     ++checked;
   }
