@@ -199,24 +199,6 @@ struct Int2 {
   int nz, odd;
 };
 
-std::pair<Real, Real> rank_diff(const Decomposition& par, const FaceField& a, const Grid& gs, const FaceField& b) {
-  const Grid& gp = par.local_grid();
-  Real diff = 0, scale = 0;
-  for (int f = 0; f < gp.dim; ++f) {
-    auto ah = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a[f]);
-    auto bh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b[f]);
-    const Range3 r = gp.faces(f);
-    for (int k = r.lo[2]; k < r.hi[2]; ++k)
-      for (int j = r.lo[1]; j < r.hi[1]; ++j)
-        for (int i = r.lo[0]; i < r.hi[0]; ++i) {
-          const Real v = bh(gp.global_index(0, i) + gs.ng[0], gp.global_index(1, j) + gs.ng[1],
-                            gp.global_index(2, k) + gs.ng[2]);
-          diff = std::max(diff, std::fabs(ah(i, j, k) - v));
-          scale = std::max(scale, std::fabs(v));
-        }
-  }
-  return {par.max(diff), par.max(scale)};
-}
 
 }  // namespace
 
@@ -244,8 +226,8 @@ TEST_CASE("viscous: 3D solve with edge blocks: any rank count gives the same ite
       FaceField up(par->local_grid(), "u_par");
       const SolveStats sp = edge_bed_step(*par, 1, up, odd);
       REQUIRE(sp.iterations == ss.iterations);
-      const auto d = rank_diff(*par, up, ser->local_grid(), us);
-      const auto d0 = rank_diff(*par, up, ser->local_grid(), u0);  // the blocks are on: other iterates than without
+      const auto d = rank_difference(*par, up, ser->local_grid(), us);
+      const auto d0 = rank_difference(*par, up, ser->local_grid(), u0);  // the blocks are on: other iterates than without
       if (par->rank() == 0)
         std::printf("viscous edge blocks 3D N=%d nz=%d ranks=%d dims %d %d %d: %d cycles (%d without), max |u_par - "
                     "u_ser| = %.3e, against no blocks %.3e (max |u| %.3e)\n",

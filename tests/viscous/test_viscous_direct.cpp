@@ -32,28 +32,6 @@ std::unique_ptr<ViscousSolver> bed_solver(const Decomposition& dec, FaceField& u
   return s;
 }
 
-// max |a - b| over the faces of the parallel block against the serial one.
-Real max_difference(const Decomposition& par, const Grid& gp, const FaceField& a, const Grid& gs, const FaceField& b,
-                    Real& scale) {
-  Real diff = 0;
-  scale = 0;
-  for (int f = 0; f < gp.dim; ++f) {
-    auto ah = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a[f]);
-    auto bh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b[f]);
-    const Range3 r = gp.faces(f);
-    for (int k = r.lo[2]; k < r.hi[2]; ++k)
-      for (int j = r.lo[1]; j < r.hi[1]; ++j)
-        for (int i = r.lo[0]; i < r.hi[0]; ++i) {
-          const int is = gp.global_index(0, i) + gs.ng[0], js = gp.global_index(1, j) + gs.ng[1];
-          const int ks = gp.global_index(2, k) + gs.ng[2];
-          diff = std::max(diff, std::fabs(ah(i, j, k) - bh(is, js, ks)));
-          scale = std::max(scale, std::fabs(bh(is, js, ks)));
-        }
-  }
-  scale = par.max(scale);
-  return par.max(diff);
-}
-
 }  // namespace
 
 TEST_CASE("viscous: the direct coarsest solve zeroes the residual of the santos bed's coarse level",
@@ -111,8 +89,7 @@ TEST_CASE("viscous: with the direct coarsest solve 1, 2 and 4 ranks build the sa
     auto b = bed_solver(*ser, us, ss);
     REQUIRE(a->levels() == b->levels());
     REQUIRE(sp.iterations == ss.iterations);
-    Real scale = 0;
-    const Real diff = max_difference(*par, par->local_grid(), up, ser->local_grid(), us, scale);
+    const auto [diff, scale] = rank_difference(*par, up, ser->local_grid(), us);
     if (par->rank() == 0)
       std::printf("viscous direct N=%d ranks=%d: %d levels, %d cycles, max |u_par - u_ser| = %.3e (max |u| %.3e)\n", N,
                   par->size(), a->levels(), sp.iterations, diff, scale);

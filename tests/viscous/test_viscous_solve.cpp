@@ -121,24 +121,7 @@ TEST_CASE("viscous: 1 and 2 ranks give the same solution (2D, 3D)", "[viscous][m
     const SolveStats sp = bed_step(*par, dim, p, up);
     const SolveStats ss = bed_step(*ser, dim, p, us);
     REQUIRE(sp.iterations == ss.iterations);
-    const Grid& gp = par->local_grid();
-    const Grid& gs = ser->local_grid();
-    Real diff = 0, scale = 0;
-    for (int f = 0; f < dim; ++f) {
-      auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), up[f]);
-      auto b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), us[f]);
-      const Range3 r = gp.faces(f);
-      for (int k = r.lo[2]; k < r.hi[2]; ++k)
-        for (int j = r.lo[1]; j < r.hi[1]; ++j)
-          for (int i = r.lo[0]; i < r.hi[0]; ++i) {
-            const int is = gp.global_index(0, i) + gs.ng[0], js = gp.global_index(1, j) + gs.ng[1];
-            const int ks = gp.global_index(2, k) + gs.ng[2];
-            diff = std::max(diff, std::fabs(a(i, j, k) - b(is, js, ks)));
-            scale = std::max(scale, std::fabs(b(is, js, ks)));
-          }
-    }
-    diff = par->max(diff);
-    scale = par->max(scale);
+    const auto [diff, scale] = rank_difference(*par, up, ser->local_grid(), us);
     if (par->rank() == 0)
       std::printf("viscous dim=%d ranks=%d: max |u_par - u_ser| = %.3e (max |u| %.3e)\n", dim, par->size(), diff, scale);
     REQUIRE(diff <= 1e-10 * scale);

@@ -164,4 +164,26 @@ inline void layered_coefficients(const Grid& g, const LayeredBed& p, FaceField& 
   });
 }
 
+// {max |a - b|, max |b|} over the faces of every block of par (global): a on
+// the parallel blocks, b on the one serial block gs (the same global grid).
+inline std::pair<Real, Real> rank_difference(const Decomposition& par, const FaceField& a, const Grid& gs,
+                                             const FaceField& b) {
+  const Grid& gp = par.local_grid();
+  Real diff = 0, scale = 0;
+  for (int f = 0; f < gp.dim; ++f) {
+    auto ah = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a[f]);
+    auto bh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b[f]);
+    const Range3 r = gp.faces(f);
+    for (int k = r.lo[2]; k < r.hi[2]; ++k)
+      for (int j = r.lo[1]; j < r.hi[1]; ++j)
+        for (int i = r.lo[0]; i < r.hi[0]; ++i) {
+          const Real v = bh(gp.global_index(0, i) + gs.ng[0], gp.global_index(1, j) + gs.ng[1],
+                            gp.global_index(2, k) + gs.ng[2]);
+          diff = std::max(diff, std::fabs(ah(i, j, k) - v));
+          scale = std::max(scale, std::fabs(v));
+        }
+  }
+  return {par.max(diff), par.max(scale)};
+}
+
 }  // namespace drum::viscous::test
