@@ -78,7 +78,7 @@ struct Scene {
     Real viscous_tol = 1e-8;  // relative residual
     bool vof_open_polygon = true;  // drum: PLIC in the open part of a cut cell (docs/vof.md)
     int picard = 0;           // extra Picard passes on the lagged viscosity
-    std::string emptied_pressure = "blend";  // p^n of cells the VoF emptied: keep, reset, air, scale or blend (docs/stepper.md)
+    std::string emptied_pressure = "air";  // p^n of cells the VoF emptied: keep, reset, air, scale or blend (docs/stepper.md)
     Real emptied_blend_alpha = 0.1;        // blend: a cell ending above this alpha keeps p^n (a_e, docs/stepper.md)
     // The solvers' own defaults (test_scene_solver_keys checks they agree
     // with StepperOptions and viscous::ViscousOptions); docs/viscous.md.

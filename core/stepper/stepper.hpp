@@ -67,7 +67,7 @@ struct StepperOptions {
   bool consistent_transport = true;
   int picard = 0;  // extra predictor solves per step with eta recomputed from w* (solver.picard)  // momentum carried with the VoF mass fluxes (false: advective form)
   // p^n of the cells the VoF step emptied (solver.emptied_pressure, docs/stepper.md).
-  momentum::EmptiedMode emptied_pressure = momentum::EmptiedMode::blend;
+  momentum::EmptiedMode emptied_pressure = momentum::EmptiedMode::air;
   Real emptied_blend_alpha = 0.1;  // blend's a_e (solver.emptied_blend_alpha)
   // Drum: the PLIC plane of a cut cell in its open polygon (solver.vof_open_polygon,
   // docs/vof.md "Cut cells"; the default); false: in the whole rectangular cell.
