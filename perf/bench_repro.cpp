@@ -7,6 +7,7 @@
 // read them twice (their fraction shows the second pass).
 #include "core/fields.hpp"
 #include "core/repro_sum.hpp"
+#include "kernels/multigrid/multigrid_ops.hpp"
 #include "perf/kernel_bench.hpp"
 
 namespace {
@@ -59,17 +60,7 @@ std::vector<perf::KernelResult> bench_repro(const perf::BenchContext& ctx) {
     out.push_back({"repro::dot_scaled" + sfx, cells, s_scaled, w * cells * 2, "words pass alone"});
     const double s_five = perf::time_median([&] {
       Real o[5];
-      repro::sums<5>(
-          self, "bench::repro_sums5", all,
-          KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
-            const Real mm = m(i, j, k), zz = a(i, j, k), qq = b(i, j, k), rv = c(i, j, k);
-            t[0] = zz * rv;
-            t[1] = zz * qq;
-            t[2] = zz * mm;
-            t[3] = qq * mm;
-            t[4] = rv * mm;
-          },
-          o);
+      repro::sums<5>(self, "bench::repro_sums5", all, mg::CgSumTerms{a, c, b, m}, o);
       sink += o[0];
     });
     out.push_back({"repro::cg_sums5" + sfx, cells, s_five, w * cells * 4, "the CG projection's shape; scale pass + words pass"});

@@ -167,18 +167,7 @@ int PoissonSolver::solve_cg(const ScalarField& x, const ScalarField& r, Real bno
   Real rr = global_dot(L.comm, g, r, r);
   auto project = [&](const ScalarField& z, const ScalarField& q, Real& zr, Real& zq) {
     Real s[5];  // {z r, z q, z mask, q mask, r mask}
-    const ScalarField m = L.mask;
-    repro::sums<5>(
-        L.comm, "pressure::cg_sums", g.cells(),
-        KOKKOS_LAMBDA(int i, int j, int k, Real* t) {
-          const Real mm = m(i, j, k), zz = z(i, j, k), qq = q(i, j, k), rv = r(i, j, k);
-          t[0] = zz * rv;
-          t[1] = zz * qq;
-          t[2] = zz * mm;
-          t[3] = qq * mm;
-          t[4] = rv * mm;
-        },
-        s);
+    repro::sums<5>(L.comm, "pressure::cg_sums", g.cells(), mg::CgSumTerms{z, r, q, L.mask}, s);
     const Real shift = singular_ && m_sum > 0 ? s[2] / m_sum : Real(0);
     zr = s[0] - shift * s[4];
     zq = s[1] - shift * s[3];

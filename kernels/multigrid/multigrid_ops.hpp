@@ -83,9 +83,20 @@ repro::MaxAbs<1> cg_update(const Grid& g, Real alpha, const ScalarField& p, cons
 // p = (z - shift mask) + beta p, and z -= shift mask.
 void cg_direction(const Grid& g, const ScalarField& z, Real shift, const ScalarField& mask, Real beta,
                   const ScalarField& p);
-// Sums for the projected flexible CG step.
-void cg_sums(const Grid& g, const ScalarField& z, const ScalarField& r, const ScalarField& q,
-             const ScalarField& mask, Real sums[5]);  // {z r, z q, z mask, q mask, r mask}
+// The five terms of the projected flexible CG step's sums, {z r, z q,
+// z mask, q mask, r mask}, for repro::sums<5> (PoissonSolver::solve_cg and
+// its kernel line in perf/bench_repro.cpp).
+struct CgSumTerms {
+  ScalarField z, r, q, mask;
+  KOKKOS_INLINE_FUNCTION void operator()(int i, int j, int k, Real* t) const {
+    const Real mm = mask(i, j, k), zz = z(i, j, k), qq = q(i, j, k), rv = r(i, j, k);
+    t[0] = zz * rv;
+    t[1] = zz * qq;
+    t[2] = zz * mm;
+    t[3] = qq * mm;
+    t[4] = rv * mm;
+  }
+};
 // y = a x + y over interior cells.
 void axpy(const Grid& g, Real a, const ScalarField& x, const ScalarField& y);
 // Jacobi-preconditioned copy z = r / D (coarsest-level CG).

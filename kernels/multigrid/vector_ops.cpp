@@ -52,47 +52,6 @@ void cg_direction(const Grid& g, const ScalarField& z, Real shift, const ScalarF
   });
 }
 
-namespace {
-struct Sums5 {
-  Real v[5];
-  KOKKOS_INLINE_FUNCTION Sums5() { for (int a = 0; a < 5; ++a) v[a] = 0; }
-  KOKKOS_INLINE_FUNCTION Sums5& operator+=(const Sums5& o) {
-    for (int a = 0; a < 5; ++a) v[a] += o.v[a];
-    return *this;
-  }
-  KOKKOS_INLINE_FUNCTION void operator+=(const volatile Sums5& o) volatile {
-    for (int a = 0; a < 5; ++a) v[a] += o.v[a];
-  }
-};
-}  // namespace
-}  // namespace drum::mg
-
-namespace Kokkos {
-template <>
-struct reduction_identity<drum::mg::Sums5> {
-  KOKKOS_FORCEINLINE_FUNCTION static drum::mg::Sums5 sum() { return drum::mg::Sums5(); }
-};
-}  // namespace Kokkos
-
-namespace drum::mg {
-
-void cg_sums(const Grid& g, const ScalarField& z, const ScalarField& r, const ScalarField& q,
-             const ScalarField& mask, Real sums[5]) {
-  Sums5 s;
-  par_reduce(
-      "mg::cg_sums", g.cells(),
-      KOKKOS_LAMBDA(int i, int j, int k, Sums5& acc) {
-        const Real m = mask(i, j, k), zz = z(i, j, k), qq = q(i, j, k);
-        acc.v[0] += zz * r(i, j, k);
-        acc.v[1] += zz * qq;
-        acc.v[2] += zz * m;
-        acc.v[3] += qq * m;
-        acc.v[4] += r(i, j, k) * m;
-      },
-      Kokkos::Sum<Sums5>(s));
-  for (int a = 0; a < 5; ++a) sums[a] = s.v[a];
-}
-
 void axpy(const Grid& g, Real a, const ScalarField& x, const ScalarField& y) {
   par_for("mg::axpy", g.cells(), KOKKOS_LAMBDA(int i, int j, int k) { y(i, j, k) += a * x(i, j, k); });
 }
